@@ -1,0 +1,1 @@
+//! Raw goniophotometer logs (CSV). (Being written: see issue 3.)

@@ -1,0 +1,20 @@
+//! `candela catalog`. (Being built.)
+
+use std::process::ExitCode;
+
+use super::{CliError, Ctx};
+
+/// Arguments of `candela catalog`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Inputs.
+    pub inputs: Vec<std::path::PathBuf>,
+}
+
+/// Run `candela catalog`.
+pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
+    let _ = (args, ctx);
+    Err(CliError::failed(
+        "error: `candela catalog` is not built yet",
+    ))
+}

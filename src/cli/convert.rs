@@ -1,0 +1,20 @@
+//! `candela convert`. (Being built.)
+
+use std::process::ExitCode;
+
+use super::{CliError, Ctx};
+
+/// Arguments of `candela convert`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Inputs.
+    pub inputs: Vec<std::path::PathBuf>,
+}
+
+/// Run `candela convert`.
+pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
+    let _ = (args, ctx);
+    Err(CliError::failed(
+        "error: `candela convert` is not built yet",
+    ))
+}

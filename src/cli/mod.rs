@@ -1,0 +1,97 @@
+//! The command line: one file per subcommand, each with its clap `Args` and a `run`.
+//!
+//! Exit status: 0 success; 1 the input or the run failed; 2 the command line was wrong
+//! (clap's own usage errors exit 2 too). Diagnostics go to stderr as
+//! `file:line:column: error: message`; data goes to stdout only when asked for with `-`.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+pub mod catalog;
+pub mod convert;
+pub mod demo;
+pub mod depfile;
+pub mod error;
+pub mod fit;
+pub mod info;
+pub mod plot;
+pub mod render;
+pub mod solve;
+pub mod validate;
+
+pub use error::CliError;
+
+/// Photometric data: read, fit, plot, convert, catalog, and simulate in a room.
+#[derive(Debug, Parser)]
+#[command(name = "candela", version, about, long_about = None)]
+pub struct Cli {
+    /// Hide warnings and progress bars (errors still print).
+    #[arg(long, short, global = true)]
+    pub quiet: bool,
+    /// The subcommand.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// What a file holds, and its derived figures.
+    Info(info::Args),
+    /// Problems in files, as errors and warnings.
+    Validate(validate::Args),
+    /// Convert between IES, LDT, goniophotometer logs and the JSON dump.
+    Convert(convert::Args),
+    /// Polynomial fits of the intensity curves, per C-plane.
+    Fit(fit::Args),
+    /// SVG polar or cartesian intensity diagrams.
+    Plot(plot::Args),
+    /// Datasheets, index.html and catalog.csv for many luminaires.
+    Catalog(catalog::Args),
+    /// Direct and interreflected light in a scene; illuminance grids.
+    Solve(solve::Args),
+    /// Solve (if needed) and render a scene, stopping on the histogram gate.
+    Render(render::Args),
+    /// The built-in table-and-chair room, every stage.
+    Demo(demo::Args),
+}
+
+/// What every subcommand gets besides its own arguments.
+#[derive(Debug, Clone, Copy)]
+pub struct Ctx {
+    /// `--quiet`.
+    pub quiet: bool,
+}
+
+impl Ctx {
+    /// Print a warning to stderr unless quiet.
+    pub fn warn(&self, msg: &str) {
+        if !self.quiet {
+            eprintln!("{msg}");
+        }
+    }
+}
+
+/// Run a parsed command line and return the process exit status.
+pub fn run(cli: Cli) -> ExitCode {
+    let ctx = Ctx { quiet: cli.quiet };
+    let result = match &cli.command {
+        Command::Info(a) => info::run(a, &ctx),
+        Command::Validate(a) => validate::run(a, &ctx),
+        Command::Convert(a) => convert::run(a, &ctx),
+        Command::Fit(a) => fit::run(a, &ctx),
+        Command::Plot(a) => plot::run(a, &ctx),
+        Command::Catalog(a) => catalog::run(a, &ctx),
+        Command::Solve(a) => solve::run(a, &ctx),
+        Command::Render(a) => render::run(a, &ctx),
+        Command::Demo(a) => demo::run(a, &ctx),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("{e}");
+            ExitCode::from(e.exit_code())
+        }
+    }
+}

@@ -1,0 +1,75 @@
+//! Atomic file writes: a temporary file in the target's folder, then a rename.
+//!
+//! make must never see a half-written output, and a failed run must leave none behind.
+//! `tempfile` creates files 0600; outputs get ordinary 0666-minus-umask permissions.
+
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+
+/// Write `bytes` to `path` atomically; `-` writes to stdout.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    if path.as_os_str() == "-" {
+        let mut out = io::stdout().lock();
+        return match out.write_all(bytes).and_then(|_| out.flush()) {
+            Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Ok(()),
+            r => r,
+        };
+    }
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".candela-");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    let mut tmp = builder.tempfile_in(dir)?;
+    tmp.write_all(bytes)?;
+    tmp.as_file().sync_all()?;
+    tmp.persist(path).map_err(|e| e.error)?;
+    Ok(())
+}
+
+/// Several outputs of one run, committed together at the end so that a failure part-way
+/// leaves none of them. Files whose bytes are already on disk are not rewritten, so make
+/// and rsync see no change on a rerun.
+#[derive(Debug, Default)]
+pub struct AtomicOutputs {
+    pending: Vec<(PathBuf, Vec<u8>)>,
+}
+
+impl AtomicOutputs {
+    /// An empty set.
+    pub fn new() -> Self {
+        Self::default()
+    }
+    /// Queue a file.
+    pub fn add(&mut self, path: impl Into<PathBuf>, bytes: impl Into<Vec<u8>>) {
+        self.pending.push((path.into(), bytes.into()));
+    }
+    /// Paths queued so far.
+    pub fn paths(&self) -> impl Iterator<Item = &Path> {
+        self.pending.iter().map(|(p, _)| p.as_path())
+    }
+    /// Write every queued file (creating parent folders); returns how many were rewritten.
+    pub fn commit(self) -> io::Result<usize> {
+        let mut written = 0;
+        for (path, bytes) in self.pending {
+            if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+                std::fs::create_dir_all(parent)?;
+            }
+            if std::fs::read(&path)
+                .map(|old| old == bytes)
+                .unwrap_or(false)
+            {
+                continue;
+            }
+            write_atomic(&path, &bytes)?;
+            written += 1;
+        }
+        Ok(written)
+    }
+}

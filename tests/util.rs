@@ -1,0 +1,37 @@
+//! Shared helpers for the integration tests.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The repository root.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A fixture path relative to `fixtures/`.
+pub fn fixture(rel: &str) -> PathBuf {
+    root().join("fixtures").join(rel)
+}
+
+/// Run the `candela` binary with arguments, in `dir`.
+pub fn candela_in(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_candela"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("run candela")
+}
+
+/// Run the `candela` binary with arguments, in the repository root.
+pub fn candela(args: &[&str]) -> Output {
+    candela_in(&root(), args)
+}
+
+/// A fresh empty folder under target/ for one test.
+pub fn test_dir(name: &str) -> PathBuf {
+    let d = root().join("target").join("test-dirs").join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
