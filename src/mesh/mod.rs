@@ -1,7 +1,28 @@
 //! Patches: the surfaces of a scene cut into pieces small enough to carry one radiosity.
+//!
+//! [`build`] turns a [`crate::scene::Scene`] into a [`Mesh`]: the room's six faces (normals
+//! into the room), the built-in furniture's boxes (normals out of the boxes; faces hidden
+//! against the floor, a wall or another box of the same piece are not emitted) and OBJ
+//! polygons. Every planar convex quad becomes an `n x m` grid of quads and every triangle an
+//! `N x N` grid of similar triangles (N = 2^k is k rounds of midpoint splitting), with no
+//! edge longer than `[mesh] patch_size`; the vertices of one surface are shared between its
+//! patches, so a renderer can interpolate vertex radiosity (Gouraud). Vertices are not
+//! shared across surfaces (radiosity is discontinuous at a room's corners).
+//!
+//! [`refine`] splits patches where the direct illuminance changes fast; [`dump`] writes
+//! `mesh.obj` and `mesh.json`.
+
+mod build;
+pub mod dump;
+mod furniture;
+mod polygon;
+mod refine;
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
+
+pub use build::{MeshError, MeshReport, SLIVER_ASPECT, build, build_with_report};
+pub use refine::{RefineReport, RefineRule, refine, refine_oriented, refine_with_report};
 
 /// One patch: a planar triangle or quad with shared vertices.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -29,4 +50,106 @@ pub struct Mesh {
     pub patches: Vec<Patch>,
     /// Object names (`floor`, `walls`, `table`...), indexed by [`Patch::object`].
     pub objects: Vec<String>,
+}
+
+impl Mesh {
+    /// Sum of all patch areas, m^2 (summed in patch order).
+    pub fn total_area_m2(&self) -> f64 {
+        self.patches.iter().map(|p| p.area_m2).sum()
+    }
+
+    /// Sum of the areas of the patches of object `name`, m^2.
+    pub fn object_area_m2(&self, name: &str) -> f64 {
+        match self.objects.iter().position(|o| o == name) {
+            Some(i) => self
+                .patches
+                .iter()
+                .filter(|p| p.object == i as u32)
+                .map(|p| p.area_m2)
+                .sum(),
+            None => 0.0,
+        }
+    }
+
+    /// The corner positions of patch `i`.
+    pub fn corners(&self, i: usize) -> Vec<DVec3> {
+        self.patches[i]
+            .corners
+            .iter()
+            .map(|&c| self.vertices[c as usize])
+            .collect()
+    }
+
+    /// Check the invariants later stages rely on: 3 or 4 corners, indices in range, a unit
+    /// normal agreeing with the corners' winding, a positive finite area matching the
+    /// corners, planar quads, reflectances in [0, 1), object indices in range, finite
+    /// vertices. Returns the first problem.
+    pub fn validate(&self) -> Result<(), String> {
+        for (i, v) in self.vertices.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(format!("vertex {i} is not finite"));
+            }
+        }
+        for (i, p) in self.patches.iter().enumerate() {
+            let n = p.corners.len();
+            if !(3..=4).contains(&n) {
+                return Err(format!("patch {i} has {n} corners (3 or 4 expected)"));
+            }
+            if let Some(c) = p
+                .corners
+                .iter()
+                .find(|&&c| c as usize >= self.vertices.len())
+            {
+                return Err(format!(
+                    "patch {i} names vertex {c}, beyond the {} vertices",
+                    self.vertices.len()
+                ));
+            }
+            if (p.normal.length() - 1.0).abs() > 1e-9 {
+                return Err(format!(
+                    "patch {i} normal is not unit (length {})",
+                    p.normal.length()
+                ));
+            }
+            if !(p.area_m2.is_finite() && p.area_m2 > 0.0) {
+                return Err(format!("patch {i} area {} is not positive", p.area_m2));
+            }
+            if !p.centroid.is_finite() {
+                return Err(format!("patch {i} centroid is not finite"));
+            }
+            let c = self.corners(i);
+            let (area, normal) = polygon::area_normal(&c);
+            if (area - p.area_m2).abs() > 1e-9 * p.area_m2.max(area) {
+                return Err(format!(
+                    "patch {i} area {} differs from its corners' {area}",
+                    p.area_m2
+                ));
+            }
+            if normal.dot(p.normal) < 1.0 - 1e-9 {
+                return Err(format!(
+                    "patch {i} normal disagrees with its corners' winding"
+                ));
+            }
+            let size = c.iter().map(|q| (*q - c[0]).length()).fold(0.0, f64::max);
+            for q in &c {
+                if (*q - c[0]).dot(p.normal).abs() > 1e-9 * size {
+                    return Err(format!("patch {i} is not planar"));
+                }
+            }
+            if !p.reflectance.iter().all(|r| (0.0..1.0).contains(r)) {
+                return Err(format!(
+                    "patch {i} reflectance {:?} is outside [0, 1)",
+                    p.reflectance
+                ));
+            }
+            if p.object as usize >= self.objects.len() {
+                return Err(format!(
+                    "patch {i} names object {}, beyond the {} objects",
+                    p.object,
+                    self.objects.len()
+                ));
+            }
+        }
+        Ok(())
+    }
 }

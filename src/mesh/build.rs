@@ -1,0 +1,358 @@
+//! Scene -> mesh: collect the scene's planar surfaces in world coordinates, drop what cannot
+//! be seen or has no area, then cut each surface into patches.
+
+use std::collections::BTreeMap;
+use std::fmt;
+
+use glam::DVec3;
+
+use super::Mesh;
+use super::furniture::{self, Block};
+use super::polygon::{self, Cutter};
+use crate::scene::{DEFAULT_OBJECT_REFLECTANCE, Object, Scene, Shape};
+
+/// Patches with a longest-edge-to-height ratio above this are counted as slivers in the
+/// report (kept: dropping them would leave holes).
+pub const SLIVER_ASPECT: f64 = 100.0;
+
+/// A polygon whose area is below this fraction of the squared scene extent is zero-area.
+const ZERO_AREA_REL: f64 = 1e-12;
+
+/// A quad whose corners leave its plane by more than this fraction of its size is split.
+const NON_PLANAR_REL: f64 = 1e-6;
+
+/// Why a mesh could not be built.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshError {
+    /// What went wrong.
+    pub message: String,
+}
+
+impl fmt::Display for MeshError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "error: {}", self.message)
+    }
+}
+
+impl std::error::Error for MeshError {}
+
+/// What meshing did besides cutting patches.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MeshReport {
+    /// Planar surfaces cut (room faces, box faces, OBJ polygons or their triangles).
+    pub surfaces: usize,
+    /// Box and OBJ faces dropped because they face into the floor, a wall or the ceiling
+    /// they lie on, or lie on or in another box of the same piece of furniture.
+    pub hidden_faces: usize,
+    /// Their area, m^2.
+    pub hidden_area_m2: f64,
+    /// Polygons dropped for having (almost) no area: collinear or repeated corners.
+    pub zero_area_dropped: usize,
+    /// OBJ faces dropped for repeating an earlier face with the same orientation.
+    pub duplicates_dropped: usize,
+    /// Pairs of OBJ faces on the same corners facing opposite ways (a zero-thickness panel);
+    /// both kept, each lit from its side.
+    pub back_to_back: usize,
+    /// Quads split into two triangles because they are not planar.
+    pub non_planar_split: usize,
+    /// Patches whose aspect ratio exceeds [`SLIVER_ASPECT`].
+    pub slivers: Vec<u32>,
+    /// Messages for people: `warning: ...`.
+    pub warnings: Vec<String>,
+}
+
+/// Build the mesh of a scene (see the module documentation).
+pub fn build(scene: &Scene) -> Result<Mesh, MeshError> {
+    build_with_report(scene).map(|(m, _)| m)
+}
+
+/// One planar piece waiting to be cut.
+struct Surface {
+    pts: Vec<DVec3>,
+    refl: [f64; 3],
+    object: u32,
+    /// For messages: `"object 'x' face 3"`.
+    label: String,
+    /// Came from an OBJ file (duplicate and back-to-back checks apply).
+    from_obj: bool,
+    /// A face of the room itself.
+    room: bool,
+}
+
+/// Build the mesh and say what was dropped, split or flagged.
+pub fn build_with_report(scene: &Scene) -> Result<(Mesh, MeshReport), MeshError> {
+    let mut report = MeshReport::default();
+    let mut objects = Vec::new();
+    let mut surfaces = Vec::new();
+
+    if let Some(room) = &scene.room {
+        let s = room.size_m;
+        let r = room.reflectance;
+        for (name, refl) in [
+            ("floor", r.floor),
+            ("walls", r.walls),
+            ("ceiling", r.ceiling),
+        ] {
+            objects.push(name.to_string());
+            let id = objects.len() as u32 - 1;
+            for f in furniture::box_faces(DVec3::ZERO, s) {
+                let which = match (f.axis, f.side) {
+                    (2, -1) => "floor",
+                    (2, _) => "ceiling",
+                    _ => "walls",
+                };
+                if which == name {
+                    // Inward: reverse the outward winding.
+                    let c = f.corners;
+                    surfaces.push(Surface {
+                        pts: vec![c[0], c[3], c[2], c[1]],
+                        refl,
+                        object: id,
+                        label: format!("room {name}"),
+                        from_obj: false,
+                        room: true,
+                    });
+                }
+            }
+        }
+    }
+
+    for o in &scene.objects {
+        objects.push(o.name.clone());
+        let id = objects.len() as u32 - 1;
+        object_surfaces(o, id, &mut surfaces, &mut report);
+    }
+
+    // Scene extent, for the relative tolerances.
+    let mut lo = DVec3::splat(f64::INFINITY);
+    let mut hi = DVec3::splat(f64::NEG_INFINITY);
+    for s in &surfaces {
+        for p in &s.pts {
+            lo = lo.min(*p);
+            hi = hi.max(*p);
+        }
+    }
+    let extent = if lo.is_finite() {
+        (hi - lo).length()
+    } else {
+        0.0
+    };
+
+    // Faces lying on a room surface and facing out of the room are hidden behind it.
+    if let Some(room) = &scene.room {
+        let tol = 1e-9 * room.size_m.max_element();
+        surfaces.retain(|s| {
+            let (area, n) = polygon::area_normal(&s.pts);
+            if area == 0.0 || s.room {
+                return true;
+            }
+            for k in 0..3 {
+                for (value, inward) in [(0.0, 1.0), (room.size_m[k], -1.0)] {
+                    let on = s.pts.iter().all(|p| (p[k] - value).abs() <= tol);
+                    if on && n[k] * inward < -1.0 + 1e-9 {
+                        report.hidden_faces += 1;
+                        report.hidden_area_m2 += area;
+                        return false;
+                    }
+                    if on && n[k] * inward > 1.0 - 1e-9 {
+                        report.warnings.push(format!(
+                            "warning: {} lies on a room surface facing into the room; the room surface under it is still meshed",
+                            s.label
+                        ));
+                    }
+                }
+            }
+            true
+        });
+    }
+
+    let mut mesh = Mesh {
+        vertices: Vec::new(),
+        patches: Vec::new(),
+        objects,
+    };
+    let st = &scene.mesh;
+    let mut cutter = Cutter {
+        mesh: &mut mesh,
+        patch_size_m: st.patch_size_m,
+        max_aspect: st.max_aspect,
+        max_patches: st.max_patches,
+    };
+    let zero_area = ZERO_AREA_REL * extent * extent;
+    // OBJ faces seen so far: sorted corner bit patterns -> normal.
+    let mut seen: BTreeMap<Vec<[u64; 3]>, DVec3> = BTreeMap::new();
+
+    for s in &surfaces {
+        let (area, n) = polygon::area_normal(&s.pts);
+        if area.is_nan() || area <= zero_area {
+            report.zero_area_dropped += 1;
+            continue;
+        }
+        if s.from_obj {
+            let mut key: Vec<[u64; 3]> = s
+                .pts
+                .iter()
+                .map(|p| [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()])
+                .collect();
+            key.sort_unstable();
+            key.dedup();
+            if let Some(prev) = seen.get(&key) {
+                if prev.dot(n) > 0.0 {
+                    report.duplicates_dropped += 1;
+                    report.warnings.push(format!(
+                        "warning: {} repeats an earlier face; dropped",
+                        s.label
+                    ));
+                    continue;
+                }
+                report.back_to_back += 1;
+            } else {
+                seen.insert(key, n);
+            }
+        }
+        cut(&mut cutter, s, n, zero_area, &mut report)?;
+    }
+
+    if mesh.patches.is_empty() {
+        return Err(MeshError {
+            message: "the scene has no surface with area to mesh".into(),
+        });
+    }
+    for i in 0..mesh.patches.len() {
+        if aspect(&mesh, i) > SLIVER_ASPECT {
+            report.slivers.push(i as u32);
+        }
+    }
+    if !report.slivers.is_empty() {
+        report.warnings.push(format!(
+            "warning: {} sliver patch(es) with aspect ratio above {SLIVER_ASPECT} (first: patch {})",
+            report.slivers.len(),
+            report.slivers[0]
+        ));
+    }
+    if report.zero_area_dropped > 0 {
+        report.warnings.push(format!(
+            "warning: {} zero-area polygon(s) dropped",
+            report.zero_area_dropped
+        ));
+    }
+    Ok((mesh, report))
+}
+
+/// Longest edge squared over area, times 2 for triangles: the ratio of a rectangle's sides,
+/// a triangle's longest edge over its height.
+pub fn aspect(mesh: &Mesh, i: usize) -> f64 {
+    let c = mesh.corners(i);
+    let k = c.len();
+    let longest = (0..k)
+        .map(|j| (c[(j + 1) % k] - c[j]).length())
+        .fold(0.0, f64::max);
+    let a = mesh.patches[i].area_m2;
+    let f = if k == 3 { 2.0 } else { 1.0 };
+    longest * longest / (f * a)
+}
+
+/// Cut one surface: planar convex quads as quad grids, triangles as triangle grids, the
+/// rest (non-planar or concave quads, larger polygons) triangulated first.
+fn cut(
+    c: &mut Cutter,
+    s: &Surface,
+    n: DVec3,
+    zero_area: f64,
+    report: &mut MeshReport,
+) -> Result<(), MeshError> {
+    let p = &s.pts;
+    match p.len() {
+        3 => {
+            report.surfaces += 1;
+            c.triangle([p[0], p[1], p[2]], n, s.refl, s.object)?;
+        }
+        4 if polygon::non_planarity(p, n) <= NON_PLANAR_REL && polygon::is_convex(p, n) => {
+            report.surfaces += 1;
+            c.quad([p[0], p[1], p[2], p[3]], n, s.refl, s.object)?;
+        }
+        k => {
+            let tris: Vec<[usize; 3]> = if k == 4 && polygon::non_planarity(p, n) > NON_PLANAR_REL {
+                report.non_planar_split += 1;
+                if (p[2] - p[0]).length() <= (p[3] - p[1]).length() {
+                    vec![[0, 1, 2], [0, 2, 3]]
+                } else {
+                    vec![[1, 2, 3], [1, 3, 0]]
+                }
+            } else {
+                if polygon::non_planarity(p, n) > NON_PLANAR_REL {
+                    report.warnings.push(format!(
+                        "warning: {} ({k} corners) is not planar; triangulated on its mean plane",
+                        s.label
+                    ));
+                }
+                polygon::ear_clip(p, n)
+            };
+            for t in tris {
+                let pts = [p[t[0]], p[t[1]], p[t[2]]];
+                let (area, tn) = polygon::area_normal(&pts);
+                if area.is_nan() || area <= zero_area {
+                    report.zero_area_dropped += 1;
+                    continue;
+                }
+                report.surfaces += 1;
+                c.triangle(pts, tn, s.refl, s.object)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The surfaces of one scene object, in world coordinates.
+fn object_surfaces(o: &Object, id: u32, out: &mut Vec<Surface>, report: &mut MeshReport) {
+    let blocks: Vec<Block> = match &o.shape {
+        Shape::Table(t) => furniture::table_blocks(t),
+        Shape::Chair(c) => furniture::chair_blocks(c),
+        Shape::Obj(m) => {
+            for f in &m.faces {
+                let refl = o
+                    .reflectance
+                    .or_else(|| f.material.and_then(|i| m.materials[i as usize].kd))
+                    .unwrap_or(DEFAULT_OBJECT_REFLECTANCE);
+                out.push(Surface {
+                    pts: f
+                        .corners
+                        .iter()
+                        .map(|&v| o.placement.apply(m.vertices[v as usize]))
+                        .collect(),
+                    refl,
+                    object: id,
+                    label: format!(
+                        "{}: object '{}' face {}",
+                        m.path.display(),
+                        m.groups[f.group as usize],
+                        f.index_in_group + 1
+                    ),
+                    from_obj: true,
+                    room: false,
+                });
+            }
+            return;
+        }
+    };
+    let refl = o.reflectance.unwrap_or(DEFAULT_OBJECT_REFLECTANCE);
+    for (i, b) in blocks.iter().enumerate() {
+        for (fi, f) in furniture::box_faces(b.min, b.max).iter().enumerate() {
+            if furniture::covered(&blocks, i, f) {
+                report.hidden_faces += 1;
+                let w = o.placement;
+                let pts: Vec<DVec3> = f.corners.iter().map(|p| w.apply(*p)).collect();
+                report.hidden_area_m2 += polygon::area_normal(&pts).0;
+                continue;
+            }
+            out.push(Surface {
+                pts: f.corners.iter().map(|p| o.placement.apply(*p)).collect(),
+                refl,
+                object: id,
+                label: format!("object '{}' block {} face {}", o.name, i + 1, fi + 1),
+                from_obj: false,
+                room: false,
+            });
+        }
+    }
+}

@@ -1,0 +1,268 @@
+//! Cutting one planar surface into patches with shared vertices, and the geometry of
+//! polygons (area, normal, centroid, planarity, triangulation).
+
+use glam::DVec3;
+
+use super::build::MeshError;
+use super::{Mesh, Patch};
+
+/// Area (m^2) and unit normal of a planar polygon, from the fan of triangles at its first
+/// corner (coordinates taken relative to that corner, so large offsets lose no digits).
+/// A degenerate polygon gives area 0 and a zero normal.
+pub fn area_normal(p: &[DVec3]) -> (f64, DVec3) {
+    let mut s = DVec3::ZERO;
+    for i in 1..p.len().saturating_sub(1) {
+        s += (p[i] - p[0]).cross(p[i + 1] - p[0]);
+    }
+    let len = s.length();
+    if len > 0.0 && len.is_finite() {
+        (len / 2.0, s / len)
+    } else {
+        (0.0, DVec3::ZERO)
+    }
+}
+
+/// Area-weighted centroid of a planar polygon (the vertex mean if degenerate).
+pub fn centroid(p: &[DVec3]) -> DVec3 {
+    let mut c = DVec3::ZERO;
+    let mut w = 0.0;
+    for i in 1..p.len().saturating_sub(1) {
+        let a = (p[i] - p[0]).cross(p[i + 1] - p[0]).length();
+        c += a * (p[0] + p[i] + p[i + 1]) / 3.0;
+        w += a;
+    }
+    if w > 0.0 {
+        c / w
+    } else {
+        p.iter().copied().sum::<DVec3>() / p.len() as f64
+    }
+}
+
+/// `ceil(x)` that does not round 4.000000000000001 up to 5 (so a 4 m wall at 0.25 m patches
+/// gets 16 cells at any scale), and is at least 1.
+pub fn cells(x: f64) -> usize {
+    let n = (x * (1.0 - 1e-12)).ceil();
+    if n.is_finite() && n >= 1.0 {
+        n as usize
+    } else {
+        1
+    }
+}
+
+/// Where patches go, and the rules for cutting them.
+pub struct Cutter<'a> {
+    pub mesh: &'a mut Mesh,
+    pub patch_size_m: f64,
+    pub max_aspect: f64,
+    pub max_patches: usize,
+}
+
+impl Cutter<'_> {
+    fn check_budget(&self, more: usize) -> Result<(), MeshError> {
+        if self.mesh.patches.len().saturating_add(more) > self.max_patches {
+            return Err(MeshError {
+                message: format!(
+                    "the mesh would exceed {} patches at patch_size {} m; raise [mesh] patch_size or max_patches",
+                    self.max_patches, self.patch_size_m
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// A planar convex quad `c` (counter-clockwise seen from the front, normal `n`) as an
+    /// `nu x nv` grid of quads on its bilinear parametrisation. Cell counts keep every edge
+    /// within the patch size and each cell's side ratio within `max_aspect`.
+    pub fn quad(
+        &mut self,
+        c: [DVec3; 4],
+        n: DVec3,
+        refl: [f64; 3],
+        obj: u32,
+    ) -> Result<usize, MeshError> {
+        let a = (c[1] - c[0]).length().max((c[2] - c[3]).length());
+        let b = (c[3] - c[0]).length().max((c[2] - c[1]).length());
+        let mut nu = cells(a / self.patch_size_m);
+        let mut nv = cells(b / self.patch_size_m);
+        let (cu, cv) = (a / nu as f64, b / nv as f64);
+        if cu > self.max_aspect * cv {
+            nu = cells(a / (self.max_aspect * cv));
+        } else if cv > self.max_aspect * cu {
+            nv = cells(b / (self.max_aspect * cu));
+        }
+        self.check_budget(nu * nv)?;
+        let base = self.mesh.vertices.len() as u32;
+        for j in 0..=nv {
+            let t = j as f64 / nv as f64;
+            for i in 0..=nu {
+                let s = i as f64 / nu as f64;
+                let p = if (i, j) == (0, 0) {
+                    c[0]
+                } else if (i, j) == (nu, 0) {
+                    c[1]
+                } else if (i, j) == (nu, nv) {
+                    c[2]
+                } else if (i, j) == (0, nv) {
+                    c[3]
+                } else {
+                    c[0] * ((1.0 - s) * (1.0 - t))
+                        + c[1] * (s * (1.0 - t))
+                        + c[2] * (s * t)
+                        + c[3] * ((1.0 - s) * t)
+                };
+                self.mesh.vertices.push(p);
+            }
+        }
+        let idx = |i: usize, j: usize| base + (j * (nu + 1) + i) as u32;
+        for j in 0..nv {
+            for i in 0..nu {
+                let corners = vec![idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1)];
+                self.push(corners, n, refl, obj);
+            }
+        }
+        Ok(nu * nv)
+    }
+
+    /// A triangle (counter-clockwise seen from the front, normal `n`) as an `N x N` grid of
+    /// similar triangles, N the smallest count that brings the longest edge within the patch
+    /// size.
+    pub fn triangle(
+        &mut self,
+        t: [DVec3; 3],
+        n: DVec3,
+        refl: [f64; 3],
+        obj: u32,
+    ) -> Result<usize, MeshError> {
+        let longest = (t[1] - t[0])
+            .length()
+            .max((t[2] - t[1]).length())
+            .max((t[0] - t[2]).length());
+        let k = cells(longest / self.patch_size_m);
+        self.check_budget(k * k)?;
+        let base = self.mesh.vertices.len() as u32;
+        // Vertex (i, j) = ((k - i - j) a + i b + j c) / k, rows j = 0..=k of k + 1 - j points.
+        let mut row_start = Vec::with_capacity(k + 1);
+        for j in 0..=k {
+            row_start.push(self.mesh.vertices.len() as u32 - base);
+            for i in 0..=(k - j) {
+                let p = if j == 0 && i == 0 {
+                    t[0]
+                } else if j == 0 && i == k {
+                    t[1]
+                } else if j == k {
+                    t[2]
+                } else {
+                    let w0 = (k - i - j) as f64 / k as f64;
+                    let w1 = i as f64 / k as f64;
+                    let w2 = j as f64 / k as f64;
+                    t[0] * w0 + t[1] * w1 + t[2] * w2
+                };
+                self.mesh.vertices.push(p);
+            }
+        }
+        let idx = |i: usize, j: usize| base + row_start[j] + i as u32;
+        for j in 0..k {
+            for i in 0..(k - j) {
+                self.push(vec![idx(i, j), idx(i + 1, j), idx(i, j + 1)], n, refl, obj);
+                if i + j + 1 < k {
+                    self.push(
+                        vec![idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1)],
+                        n,
+                        refl,
+                        obj,
+                    );
+                }
+            }
+        }
+        Ok(k * k)
+    }
+
+    /// Append a patch, area and centroid from its corners; the normal is the surface's.
+    pub fn push(&mut self, corners: Vec<u32>, n: DVec3, refl: [f64; 3], obj: u32) {
+        let pts: Vec<DVec3> = corners
+            .iter()
+            .map(|&c| self.mesh.vertices[c as usize])
+            .collect();
+        let (area, _) = area_normal(&pts);
+        self.mesh.patches.push(Patch {
+            corners,
+            normal: n,
+            area_m2: area,
+            centroid: centroid(&pts),
+            reflectance: refl,
+            object: obj,
+        });
+    }
+}
+
+/// The largest distance of a corner from the polygon's plane, relative to its size.
+pub fn non_planarity(p: &[DVec3], n: DVec3) -> f64 {
+    let c = p.iter().copied().sum::<DVec3>() / p.len() as f64;
+    let size = p.iter().map(|q| (*q - p[0]).length()).fold(0.0, f64::max);
+    if size == 0.0 {
+        return 0.0;
+    }
+    p.iter().map(|q| (*q - c).dot(n).abs()).fold(0.0, f64::max) / size
+}
+
+/// Whether a planar polygon is strictly convex, seen along `n`.
+pub fn is_convex(p: &[DVec3], n: DVec3) -> bool {
+    let k = p.len();
+    (0..k).all(|i| {
+        let a = p[i];
+        let b = p[(i + 1) % k];
+        let c = p[(i + 2) % k];
+        (b - a).cross(c - b).dot(n) > 0.0
+    })
+}
+
+/// Ear-clipping triangulation of a simple polygon projected on the plane of normal `n`.
+/// Returns corner-index triples, counter-clockwise about `n`. Falls back to a fan for what
+/// is left if no ear can be found (self-intersecting input).
+pub fn ear_clip(p: &[DVec3], n: DVec3) -> Vec<[usize; 3]> {
+    let t = n.any_orthonormal_vector();
+    let b = n.cross(t);
+    let q: Vec<(f64, f64)> = p.iter().map(|v| (v.dot(t), v.dot(b))).collect();
+    let cross = |a: usize, m: usize, c: usize| {
+        (q[m].0 - q[a].0) * (q[c].1 - q[a].1) - (q[m].1 - q[a].1) * (q[c].0 - q[a].0)
+    };
+    let inside = |x: usize, a: usize, m: usize, c: usize| {
+        cross(a, m, x) >= 0.0 && cross(m, c, x) >= 0.0 && cross(c, a, x) >= 0.0
+    };
+    let mut idx: Vec<usize> = (0..p.len()).collect();
+    let mut out = Vec::new();
+    while idx.len() > 3 {
+        let k = idx.len();
+        let mut found = None;
+        for i in 0..k {
+            let (a, m, c) = (idx[(i + k - 1) % k], idx[i], idx[(i + 1) % k]);
+            if cross(a, m, c) <= 0.0 {
+                continue;
+            }
+            if idx.iter().any(|&x| {
+                x != a
+                    && x != m
+                    && x != c
+                    && q[x] != q[a]
+                    && q[x] != q[m]
+                    && q[x] != q[c]
+                    && inside(x, a, m, c)
+            }) {
+                continue;
+            }
+            found = Some(i);
+            break;
+        }
+        match found {
+            Some(i) => {
+                out.push([idx[(i + k - 1) % k], idx[i], idx[(i + 1) % k]]);
+                idx.remove(i);
+            }
+            None => break,
+        }
+    }
+    for i in 1..idx.len().saturating_sub(1) {
+        out.push([idx[0], idx[i], idx[i + 1]]);
+    }
+    out
+}
