@@ -664,3 +664,40 @@ fn refinement_splits_only_where_illuminance_changes() {
     let flat = mesh::refine(&m, &|_| 300.0, &rule);
     assert_eq!(flat, m);
 }
+
+#[test]
+fn table_chair_room_figures() {
+    let (s, _, _) = scene::load(&scenes().join("table-chair.toml")).unwrap();
+    let (m, report) = mesh::build_with_report(&s).unwrap();
+    m.validate().unwrap();
+    let room = 2.0 * (4.0 * 5.0 + 5.0 * 3.0 + 3.0 * 4.0);
+    let table = 2.0 * (1.2 * 0.8 + 1.2 * 0.03 + 0.8 * 0.03) + 4.0 * 4.0 * 0.05 * 0.72;
+    let chair = 2.0 * (0.45 * 0.45 + 0.45 * 0.04 + 0.45 * 0.04)
+        + 16.0 * 0.04 * 0.41
+        + 2.0 * (0.45 * 0.4 + 0.04 * 0.4)
+        + 0.45 * 0.04;
+    assert!(close(m.total_area_m2(), room + table + chair, 1e-12));
+    assert_eq!(report.hidden_faces, 17);
+    assert!(report.slivers.is_empty() && report.warnings.is_empty());
+    println!(
+        "table-chair: {} patches, {} vertices, objects {:?}, hidden {} faces ({:.4} m2)",
+        m.patches.len(),
+        m.vertices.len(),
+        m.objects,
+        report.hidden_faces,
+        report.hidden_area_m2
+    );
+}
+
+#[test]
+fn oddities_are_warnings() {
+    let (_, w, _) = Scene::parse_named(
+        &format!("[room]\nsize = [4, 5, 3]\n[[object]]\nbuiltin = \"table\"\nposition = [0.2, 1, 0]\n[[luminaire]]\nfile = \"{LUM}\"\nposition = [2, 2, 3.5]\n"),
+        &scenes(),
+        Path::new("s.toml"),
+    )
+    .unwrap();
+    assert_eq!(w.len(), 2, "{w:?}");
+    assert!(w[0].starts_with("s.toml:8:12: warning: luminaire"), "{w:?}");
+    assert!(w[1].starts_with("s.toml:3:1: warning: object 'table' reaches outside the room"), "{w:?}");
+}
