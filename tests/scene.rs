@@ -622,6 +622,7 @@ fn refinement_splits_only_where_illuminance_changes() {
         min_size_m: 0.05,
         max_depth: 3,
         floor_fraction: 0.01,
+        max_patches: 1_000_000,
     };
     let (r, report) = mesh::refine_with_report(&m, &e, &rule);
     r.validate().unwrap();
@@ -699,5 +700,120 @@ fn oddities_are_warnings() {
     .unwrap();
     assert_eq!(w.len(), 2, "{w:?}");
     assert!(w[0].starts_with("s.toml:8:12: warning: luminaire"), "{w:?}");
-    assert!(w[1].starts_with("s.toml:3:1: warning: object 'table' reaches outside the room"), "{w:?}");
+    assert!(
+        w[1].starts_with("s.toml:3:1: warning: object 'table' reaches outside the room"),
+        "{w:?}"
+    );
+}
+
+#[test]
+fn refinement_stops_at_the_patch_budget() {
+    let m = room_mesh([1.0, 1.0, 1.0], 0.5);
+    let rule = RefineRule {
+        max_patches: 30,
+        ..RefineRule::default()
+    };
+    // A field that always varies: x * 1000 + 1.
+    let (r, report) = mesh::refine_with_report(&m, &|p, _| 1.0 + 1000.0 * p.x, &rule);
+    assert!(report.truncated);
+    assert!(r.patches.len() <= 30, "{}", r.patches.len());
+    r.validate().unwrap();
+    assert!(close(r.total_area_m2(), 6.0, 1e-13));
+}
+
+#[test]
+fn more_error_positions() {
+    // Missing required key: the table that lacks it.
+    let e = err("[room]\nsize = [4, 5, 3]\n[[luminaire]]\nposition = [1, 1, 1]\n");
+    assert!(
+        e.starts_with("scene.toml:3:") || e.starts_with("scene.toml:4:"),
+        "{e}"
+    );
+    assert!(e.contains("missing field `file`"), "{e}");
+    // Wrong array length.
+    let e = err("[room]\nsize = [4, 5]\n");
+    assert!(e.starts_with("scene.toml:2:8: error:"), "{e}");
+    // NaN and infinity are TOML numbers, and still refused.
+    let e = err("[room]\nsize = [4, nan, 3]\n");
+    assert!(
+        e.starts_with("scene.toml:2:8: error: room size must be finite"),
+        "{e}"
+    );
+    let e = err("[room]\nsize = [4, 5, 3]\n[mesh]\npatch_size = inf\n");
+    assert!(
+        e.starts_with("scene.toml:4:14: error: patch_size must be > 0"),
+        "{e}"
+    );
+    let e = err("[room]\nsize = [4, 5, 3]\n[solve]\nstop = \"error:1%\"\nsolvr = \"cg\"\n");
+    assert!(
+        e.starts_with("scene.toml:5:1: error: unknown field `solvr`"),
+        "{e}"
+    );
+    let e = err("[[object]]\nbuiltin = \"chair\"\nback_height = 0.3\n");
+    assert!(
+        e.starts_with("scene.toml:3:15: error: back_height 0.3 must be above seat_height"),
+        "{e}"
+    );
+    let e = err("[[object]]\nbuiltin = \"table\"\nscale = [1, 0, 1]\n");
+    assert!(
+        e.starts_with("scene.toml:3:9: error: scale must be > 0"),
+        "{e}"
+    );
+    let e = err(
+        "[[object]]\nbuiltin = \"table\"\n[camera]\nposition = [1, 1, 1]\nlook_at = [1, 1, 0]\n",
+    );
+    assert!(
+        e.starts_with("scene.toml:5:11: error: up must not be parallel"),
+        "{e}"
+    );
+    let e = err("");
+    assert!(
+        e.starts_with("scene.toml: error: the scene has no surfaces"),
+        "{e}"
+    );
+}
+
+#[test]
+fn huge_and_tiny_extremes_do_not_blow_up() {
+    // A 2000 m plane at the default patch size would be 64 million patches: refused.
+    let s = parse("[room]\nsize = [2000, 2000, 1]\n").unwrap();
+    let e = mesh::build(&s).unwrap_err().to_string();
+    assert!(e.contains("would exceed 2000000 patches"), "{e}");
+    let s = parse("[room]\nsize = [4, 5, 3]\n[mesh]\npatch_size = 1e-300\n").unwrap();
+    assert!(mesh::build(&s).is_err());
+    // The same plane with a coarse patch size and a 1 mm table in it: fine, no NaN.
+    let s = parse(
+        "[room]\nsize = [2000, 2000, 1]\n[[object]]\nbuiltin = \"table\"\nscale = 0.001\nposition = [1000, 1000, 0]\n[mesh]\npatch_size = 50\n",
+    )
+    .unwrap();
+    let (m, report) = mesh::build_with_report(&s).unwrap();
+    m.validate().unwrap();
+    assert!(report.slivers.is_empty(), "{:?}", report.slivers);
+    let table = m.object_area_m2("table");
+    let want = 1e-6 * (2.0 * (1.2 * 0.8 + 1.2 * 0.03 + 0.8 * 0.03) + 16.0 * 0.05 * 0.72);
+    assert!(close(table, want, 1e-12), "{table} vs {want}");
+}
+
+#[test]
+fn rotated_furniture_against_a_wall_hides_its_back() {
+    // A table rotated 90 degrees about z stands with its 1.2 m side along y; pushed so its
+    // top's +x edge... is flush with the wall x = 4: nothing hidden but the leg ends (the top
+    // does not touch the floor). A box rotated onto its side: an OBJ cube against the wall.
+    let d = test_dir("scene-wall");
+    write(
+        &d,
+        "cube.obj",
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nf 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n",
+    );
+    // Rotated 90 about x, the cube's -y face turns to face -z... placed in a corner: the
+    // faces on the floor (z = 0) and the walls x = 0 and y = 0 are hidden.
+    let s = Scene::from_str(
+        "[room]\nsize = [3, 3, 3]\n[[object]]\nobj = \"cube.obj\"\nrotation_deg = [90, 0, 0]\nposition = [0, 1, 0]\n",
+        &d,
+    )
+    .unwrap();
+    let (m, report) = mesh::build_with_report(&s).unwrap();
+    m.validate().unwrap();
+    assert_eq!(report.hidden_faces, 3);
+    assert!(close(m.object_area_m2("cube"), 3.0, 1e-12));
 }

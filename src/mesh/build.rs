@@ -15,8 +15,24 @@ use crate::scene::{DEFAULT_OBJECT_REFLECTANCE, Object, Scene, Shape};
 /// report (kept: dropping them would leave holes).
 pub const SLIVER_ASPECT: f64 = 100.0;
 
-/// A polygon whose area is below this fraction of the squared scene extent is zero-area.
+/// A polygon is zero-area when its area is below this fraction of its longest edge squared
+/// (its height is below ~1e-12 of its length: collinear or repeated corners, to rounding),
+/// or below [`ZERO_AREA_ABS`] of the squared scene extent. Relative to the polygon itself,
+/// so a 1 mm^2 patch in a 2 km room survives (AC-14).
 const ZERO_AREA_REL: f64 = 1e-12;
+/// See [`ZERO_AREA_REL`].
+const ZERO_AREA_ABS: f64 = 1e-30;
+
+/// Whether a polygon of this area and these corners counts as having no area.
+fn is_zero_area(area: f64, pts: &[DVec3], extent: f64) -> bool {
+    let k = pts.len();
+    let longest = (0..k)
+        .map(|j| (pts[(j + 1) % k] - pts[j]).length())
+        .fold(0.0, f64::max);
+    area.is_nan()
+        || area <= ZERO_AREA_REL * longest * longest
+        || area <= ZERO_AREA_ABS * extent * extent
+}
 
 /// A quad whose corners leave its plane by more than this fraction of its size is split.
 const NON_PLANAR_REL: f64 = 1e-6;
@@ -48,6 +64,8 @@ pub struct MeshReport {
     pub hidden_area_m2: f64,
     /// Polygons dropped for having (almost) no area: collinear or repeated corners.
     pub zero_area_dropped: usize,
+    /// The first of them, as `file: object 'name' face N` (1-based face within the object).
+    pub first_zero_area: Option<String>,
     /// OBJ faces dropped for repeating an earlier face with the same orientation.
     pub duplicates_dropped: usize,
     /// Pairs of OBJ faces on the same corners facing opposite ways (a zero-thickness panel);
@@ -178,14 +196,16 @@ pub fn build_with_report(scene: &Scene) -> Result<(Mesh, MeshReport), MeshError>
         max_aspect: st.max_aspect,
         max_patches: st.max_patches,
     };
-    let zero_area = ZERO_AREA_REL * extent * extent;
     // OBJ faces seen so far: sorted corner bit patterns -> normal.
     let mut seen: BTreeMap<Vec<[u64; 3]>, DVec3> = BTreeMap::new();
 
     for s in &surfaces {
         let (area, n) = polygon::area_normal(&s.pts);
-        if area.is_nan() || area <= zero_area {
+        if is_zero_area(area, &s.pts, extent) {
             report.zero_area_dropped += 1;
+            report
+                .first_zero_area
+                .get_or_insert_with(|| s.label.clone());
             continue;
         }
         if s.from_obj {
@@ -210,7 +230,7 @@ pub fn build_with_report(scene: &Scene) -> Result<(Mesh, MeshReport), MeshError>
                 seen.insert(key, n);
             }
         }
-        cut(&mut cutter, s, n, zero_area, &mut report)?;
+        cut(&mut cutter, s, n, extent, &mut report)?;
     }
 
     if mesh.patches.is_empty() {
@@ -232,8 +252,9 @@ pub fn build_with_report(scene: &Scene) -> Result<(Mesh, MeshReport), MeshError>
     }
     if report.zero_area_dropped > 0 {
         report.warnings.push(format!(
-            "warning: {} zero-area polygon(s) dropped",
-            report.zero_area_dropped
+            "warning: {} zero-area polygon(s) dropped (first: {})",
+            report.zero_area_dropped,
+            report.first_zero_area.as_deref().unwrap_or("?")
         ));
     }
     Ok((mesh, report))
@@ -258,7 +279,7 @@ fn cut(
     c: &mut Cutter,
     s: &Surface,
     n: DVec3,
-    zero_area: f64,
+    extent: f64,
     report: &mut MeshReport,
 ) -> Result<(), MeshError> {
     let p = &s.pts;
@@ -291,8 +312,11 @@ fn cut(
             for t in tris {
                 let pts = [p[t[0]], p[t[1]], p[t[2]]];
                 let (area, tn) = polygon::area_normal(&pts);
-                if area.is_nan() || area <= zero_area {
+                if is_zero_area(area, &pts, extent) {
                     report.zero_area_dropped += 1;
+                    report
+                        .first_zero_area
+                        .get_or_insert_with(|| s.label.clone());
                     continue;
                 }
                 report.surfaces += 1;

@@ -131,8 +131,12 @@ impl Mesh {
                 ));
             }
             let size = c.iter().map(|q| (*q - c[0]).length()).fold(0.0, f64::max);
+            // Relative to the patch, plus a few ulps of the coordinates (a millimetre patch
+            // a kilometre from the origin carries 1e-13 m of rounding).
+            let ulps =
+                8.0 * f64::EPSILON * c.iter().map(|q| q.abs().max_element()).fold(0.0, f64::max);
             for q in &c {
-                if (*q - c[0]).dot(p.normal).abs() > 1e-9 * size {
+                if (*q - c[0]).dot(p.normal).abs() > 1e-9 * size + ulps {
                     return Err(format!("patch {i} is not planar"));
                 }
             }

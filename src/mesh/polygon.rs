@@ -90,7 +90,7 @@ impl Cutter<'_> {
         } else if cv > self.max_aspect * cu {
             nv = cells(b / (self.max_aspect * cu));
         }
-        self.check_budget(nu * nv)?;
+        self.check_budget(nu.saturating_mul(nv))?;
         let base = self.mesh.vertices.len() as u32;
         for j in 0..=nv {
             let t = j as f64 / nv as f64;
@@ -138,7 +138,7 @@ impl Cutter<'_> {
             .max((t[2] - t[1]).length())
             .max((t[0] - t[2]).length());
         let k = cells(longest / self.patch_size_m);
-        self.check_budget(k * k)?;
+        self.check_budget(k.saturating_mul(k))?;
         let base = self.mesh.vertices.len() as u32;
         // Vertex (i, j) = ((k - i - j) a + i b + j c) / k, rows j = 0..=k of k + 1 - j points.
         let mut row_start = Vec::with_capacity(k + 1);

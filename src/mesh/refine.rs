@@ -33,6 +33,8 @@ pub struct RefineRule {
     pub max_depth: u32,
     /// Below this fraction of the brightest corner, spreads are measured against it.
     pub floor_fraction: f64,
+    /// Stop splitting once the mesh has this many patches.
+    pub max_patches: usize,
 }
 
 impl RefineRule {
@@ -43,6 +45,7 @@ impl RefineRule {
             min_size_m: s.refine_min_size_m,
             max_depth: s.refine_depth,
             floor_fraction: 0.01,
+            max_patches: s.max_patches,
         }
     }
 }
@@ -60,6 +63,8 @@ pub struct RefineReport {
     pub evaluations: usize,
     /// Patches split at each level.
     pub splits_per_level: Vec<usize>,
+    /// Splitting stopped early at [`RefineRule::max_patches`].
+    pub truncated: bool,
 }
 
 /// Refine with an illuminance that depends on the point only.
@@ -119,8 +124,13 @@ pub fn refine_with_report(
         let mut next = Vec::with_capacity(patches.len());
         let mut next_active = Vec::with_capacity(patches.len());
         let mut splits = 0usize;
+        let mut total = patches.len();
         for (p, act) in patches.into_iter().zip(active) {
-            let split = act && {
+            let room = total + 3 <= rule.max_patches;
+            if act && !room {
+                report.truncated = true;
+            }
+            let split = act && room && {
                 let pts: Vec<DVec3> = p.corners.iter().map(|&c| m.vertices[c as usize]).collect();
                 let k = pts.len();
                 let longest = (0..k)
@@ -145,6 +155,7 @@ pub fn refine_with_report(
             };
             if split {
                 splits += 1;
+                total += 3;
                 for child in split_patch(&mut m.vertices, &mut mids, &p) {
                     next.push(child);
                     next_active.push(true);
