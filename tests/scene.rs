@@ -817,3 +817,52 @@ fn rotated_furniture_against_a_wall_hides_its_back() {
     assert_eq!(report.hidden_faces, 3);
     assert!(close(m.object_area_m2("cube"), 3.0, 1e-12));
 }
+
+#[test]
+fn open_faces_are_left_out() {
+    let s = parse("[room]\nsize = [4, 5, 3]\nopen = [\"ceiling\", \"wall_x1\", \"ceiling\"]\n")
+        .unwrap();
+    let room = s.room.as_ref().unwrap();
+    assert_eq!(
+        room.open,
+        [scene::RoomFace::Ceiling, scene::RoomFace::WallX1]
+    );
+    assert!(!room.is_closed());
+    let m = mesh::build(&s).unwrap();
+    assert!(close(m.total_area_m2(), 94.0 - 20.0 - 15.0, 1e-13));
+    assert_eq!(m.object_area_m2("ceiling"), 0.0);
+    assert!(m.patches.iter().all(|p| p.centroid.x < 4.0 - 1e-9));
+    let e = err("[room]\nsize = [4, 5, 3]\nopen = [\"roof\"]\n");
+    assert!(
+        e.starts_with("scene.toml:3:9: error: unknown variant `roof`"),
+        "{e}"
+    );
+}
+
+#[test]
+fn vertex_average_weights_by_area() {
+    let m = room_mesh([0.5, 0.5, 0.5], 0.25);
+    let vals: Vec<f64> = (0..m.patches.len()).map(|i| i as f64).collect();
+    let avg = m.vertex_average(&vals);
+    let vp = m.vertex_patches();
+    // The floor's centre vertex: mean of the four floor patches 0..4.
+    let centre = (0..m.vertices.len())
+        .find(|&v| m.vertices[v] == DVec3::new(0.25, 0.25, 0.0))
+        .unwrap();
+    assert_eq!(vp[centre], [0, 1, 2, 3]);
+    assert!(close(avg[centre], 1.5, 1e-15));
+    // A corner vertex belongs to one patch.
+    assert_eq!(vp[0].len(), 1);
+    assert_eq!(avg[0], 0.0);
+}
+
+#[test]
+fn missing_scene_file_is_a_clear_error() {
+    let e = scene::load(Path::new("/nonexistent/x.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("/nonexistent/x.toml: error: cannot read the scene file"),
+        "{e}"
+    );
+}

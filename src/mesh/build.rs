@@ -119,7 +119,8 @@ pub fn build_with_report(scene: &Scene) -> Result<(Mesh, MeshReport), MeshError>
                     (2, _) => "ceiling",
                     _ => "walls",
                 };
-                if which == name {
+                let face = crate::scene::RoomFace::at(f.axis, f.side > 0);
+                if which == name && !room.open.contains(&face) {
                     // Inward: reverse the outward winding.
                     let c = f.corners;
                     surfaces.push(Surface {

@@ -80,6 +80,35 @@ impl Mesh {
             .collect()
     }
 
+    /// For each vertex, the patches that have it as a corner, in patch order.
+    pub fn vertex_patches(&self) -> Vec<Vec<u32>> {
+        let mut out = vec![Vec::new(); self.vertices.len()];
+        for (i, p) in self.patches.iter().enumerate() {
+            for &c in &p.corners {
+                out[c as usize].push(i as u32);
+            }
+        }
+        out
+    }
+
+    /// Per-vertex values from per-patch values (for Gouraud shading): at each vertex, the
+    /// area-weighted mean of the patches that have it as a corner (summed in patch order, so
+    /// the result is deterministic). A vertex no patch uses gets 0.
+    pub fn vertex_average(&self, per_patch: &[f64]) -> Vec<f64> {
+        let mut sum = vec![0.0; self.vertices.len()];
+        let mut weight = vec![0.0; self.vertices.len()];
+        for (p, v) in self.patches.iter().zip(per_patch) {
+            for &c in &p.corners {
+                sum[c as usize] += p.area_m2 * v;
+                weight[c as usize] += p.area_m2;
+            }
+        }
+        sum.iter()
+            .zip(&weight)
+            .map(|(s, w)| if *w > 0.0 { s / w } else { 0.0 })
+            .collect()
+    }
+
     /// Check the invariants later stages rely on: 3 or 4 corners, indices in range, a unit
     /// normal agreeing with the corners' winding, a positive finite area matching the
     /// corners, planar quads, reflectances in [0, 1), object indices in range, finite

@@ -55,6 +55,48 @@ pub struct Room {
     pub size_m: DVec3,
     /// Reflectance of the floor, the four walls and the ceiling.
     pub reflectance: RoomReflectance,
+    /// Faces left out (openings): light reaching them leaves the room. Sorted, no repeats;
+    /// empty for a closed room.
+    pub open: Vec<RoomFace>,
+}
+
+/// One face of the box room.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RoomFace {
+    /// z = 0.
+    Floor,
+    /// z = size z.
+    Ceiling,
+    /// x = 0.
+    WallX0,
+    /// x = size x.
+    WallX1,
+    /// y = 0.
+    WallY0,
+    /// y = size y.
+    WallY1,
+}
+
+impl RoomFace {
+    /// The face at coordinate `axis` (0, 1, 2 for x, y, z) = 0 (`high` false) or = size.
+    pub fn at(axis: usize, high: bool) -> RoomFace {
+        match (axis, high) {
+            (0, false) => RoomFace::WallX0,
+            (0, true) => RoomFace::WallX1,
+            (1, false) => RoomFace::WallY0,
+            (1, true) => RoomFace::WallY1,
+            (_, false) => RoomFace::Floor,
+            (_, true) => RoomFace::Ceiling,
+        }
+    }
+}
+
+impl Room {
+    /// Whether the room has no openings.
+    pub fn is_closed(&self) -> bool {
+        self.open.is_empty()
+    }
 }
 
 /// Diffuse reflectances (r, g, b), each in [0, 1).

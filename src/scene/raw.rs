@@ -30,6 +30,7 @@ pub struct RawScene {
 pub struct RawRoom {
     pub size: Spanned<[f64; 3]>,
     pub reflectance: Option<Spanned<RawRoomReflectance>>,
+    pub open: Option<Spanned<Vec<super::RoomFace>>>,
 }
 
 /// `[room] reflectance = { floor, walls, ceiling }`, or one value for all six faces.

@@ -295,9 +295,24 @@ fn room(cx: &Ctx, r: &Spanned<raw::RawRoom>) -> Result<Room, SceneError> {
             }
         }
     }
+    let mut open = r
+        .open
+        .as_ref()
+        .map(|o| o.get_ref().clone())
+        .unwrap_or_default();
+    open.sort();
+    open.dedup();
+    if open.len() == 6 {
+        let s = r.open.as_ref().map(|o| o.span()).unwrap_or(r.size.span());
+        return Err(cx.err(
+            s,
+            "a room with all six faces open has no surfaces; leave out [room]",
+        ));
+    }
     Ok(Room {
         size_m: size,
         reflectance: refl,
+        open,
     })
 }
 
