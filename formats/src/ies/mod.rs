@@ -6,11 +6,16 @@
 //! over lines freely. Raw values and factors are kept apart so that a file can be written
 //! back without loss; applying the multiplier and ballast factor is the caller's business.
 
+mod lex;
 mod parse;
+mod shape;
+#[cfg(test)]
+mod tests;
 mod write;
 
-pub use parse::{parse, parse_tilt_file};
-pub use write::{WriteVersion, write};
+pub use parse::{FILE_GENERATION_TYPES, MAX_COUNT, parse, parse_tilt_file};
+pub use shape::IesShape;
+pub use write::{GENERATION_UNDEFINED, WriteVersion, write, write_checked};
 
 use serde::{Deserialize, Serialize};
 
@@ -138,5 +143,22 @@ impl IesFile {
             .iter()
             .find(|k| k.name.eq_ignore_ascii_case(name))
             .map(|k| k.value.as_str())
+    }
+
+    /// Every keyword with this name (case-insensitive), in file order.
+    pub fn keywords_named<'a>(&'a self, name: &'a str) -> impl Iterator<Item = &'a str> + 'a {
+        self.keywords
+            .iter()
+            .filter(move |k| k.name.eq_ignore_ascii_case(name))
+            .map(|k| k.value.as_str())
+    }
+
+    /// The record's tilt data, if it has any (INCLUDE, or a tilt file already loaded).
+    pub fn tilt_data(&self) -> Option<&TiltData> {
+        match &self.tilt {
+            Tilt::None => None,
+            Tilt::Include(d) => Some(d),
+            Tilt::File { data, .. } => data.as_ref(),
+        }
     }
 }
