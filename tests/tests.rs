@@ -1,3 +1,5 @@
 //! All integration tests, in one binary (one link step).
 
+mod formats_gonio;
+mod formats_ldt;
 mod util;

@@ -4,6 +4,7 @@
 //! then 10 direct ratios, Mc C-angles, Ng gamma angles, and the intensities (cd/klm) of the
 //! C-planes that the symmetry indicator says are stored.
 
+pub(crate) mod number;
 mod parse;
 mod write;
 
@@ -98,5 +99,23 @@ impl LdtFile {
             4 => mc / 4 + 1,
             _ => mc,
         }
+    }
+
+    /// The C-angle of each stored plane, in file order, taken from the angle list: the
+    /// first `stored_planes` angles for Isym 0, 2 and 4 (C0 upwards), the first angle for
+    /// Isym 1, and for Isym 3 the angles from C270 upwards, wrapping through C0 to C90
+    /// (EULUMDAT stores Isym 3 starting at C270). `None` for Isym 3 when the list has no
+    /// 270, or when the list is shorter than the stored planes.
+    pub fn stored_c_angles_deg(&self) -> Option<Vec<f64>> {
+        let n = Self::stored_planes(self.isym, self.mc);
+        let list = &self.c_angles_deg;
+        if list.len() < n || list.is_empty() {
+            return None;
+        }
+        if self.isym == 3 {
+            let start = list.iter().position(|&c| c == 270.0)?;
+            return Some((0..n).map(|k| list[(start + k) % list.len()]).collect());
+        }
+        Some(list[..n].to_vec())
     }
 }

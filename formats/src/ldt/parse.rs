@@ -1,10 +1,950 @@
-//! EULUMDAT reader. (Being written: see issue 2.)
+//! EULUMDAT reader.
+//!
+//! The header (lines 1-26 and six lines per lamp set) is read line by line, because its text
+//! fields may hold anything, spaces included, and an empty text line is a value. After the
+//! lamp sets everything is numeric (10 direct ratios, Mc C-angles, Ng gamma angles, the
+//! intensities), so that tail is read as one stream of whitespace-separated tokens: a file
+//! that puts several values on one line, or spreads them, reads the same (with a warning).
+//! Every error names the physical line and column and the field of the specification it
+//! was reading. Counts are checked against what is left of the file before anything is
+//! allocated, so a file that claims 10^9 C-planes fails at once.
 
-use super::LdtFile;
-use crate::diag::{ParseError, Parsed, Pos};
+use super::number::{Number, NumberError, parse_number};
+use super::{LampSet, LdtFile};
+use crate::diag::{ParseError, Parsed, Pos, Warning};
+use crate::text;
+
+/// Room indices of the 10 direct ratios, in file order.
+const ROOM_INDICES: [&str; 10] = [
+    "0.60", "0.80", "1.00", "1.25", "1.50", "2.00", "2.50", "3.00", "4.00", "5.00",
+];
+
+/// Text fields longer than this draw a warning (the original specification's limit).
+const TEXT_LIMIT: usize = 80;
 
 /// Read an EULUMDAT file from its bytes.
+///
+/// Accepts, with a warning each: a UTF-8 BOM, Latin-1 bytes, CRLF/LF/CR or mixed line ends,
+/// no final newline, decimal commas, several values on one line in the numeric tail, Ityp
+/// outside 1-3, Dc/Dg that disagree with the angle lists, Mc not divisible as Isym needs,
+/// more than 20 lamp sets, text fields over 80 characters, values after the last intensity.
+///
+/// ```
+/// let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"),
+///     "/../fixtures/corpus/ldt/qlumedit__0-1-0_point_isym1_down.ldt")).unwrap();
+/// let ldt = candela_formats::ldt::parse(&bytes).unwrap().value;
+/// assert_eq!((ldt.isym, ldt.mc, ldt.ng), (1, 1, 19));
+/// assert_eq!(ldt.intensities.len(), 1);
+/// ```
 pub fn parse(bytes: &[u8]) -> Result<Parsed<LdtFile>, ParseError> {
-    let _ = bytes;
-    Err(ParseError::new(Pos::new(1, 1), "LDT reader not built yet"))
+    let decoded = text::decode(bytes);
+    let src = decoded.text.as_str();
+    if src.trim().is_empty() {
+        return Err(ParseError::new(
+            Pos::new(1, 1),
+            "the file is empty: an EULUMDAT file has at least 42 lines",
+        ));
+    }
+    let lines = text::lines(src);
+    let mut r = Reader {
+        lines: &lines,
+        next: 0,
+        warnings: decoded.warnings,
+        comma: None,
+        commas: 0,
+    };
+    let file = read_file(&mut r)?;
+    let mut warnings = r.warnings;
+    if let Some((pos, what)) = r.comma {
+        warnings.push(Warning::at(
+            pos,
+            "comma-decimal",
+            format!(
+                "numbers use a decimal comma ({} values, the first in {what}); read as decimal point",
+                r.commas
+            ),
+        ));
+    }
+    if !src.ends_with(['\n', '\r']) {
+        let last = lines.len() as u32;
+        warnings.push(Warning::at(
+            Pos::new(last, 1),
+            "no-final-newline",
+            "the last line has no line end",
+        ));
+    }
+    Ok(Parsed {
+        value: file,
+        warnings,
+    })
+}
+
+fn read_file(r: &mut Reader<'_>) -> Result<LdtFile, ParseError> {
+    let company = r.text("company identification")?;
+    let (ityp, ityp_pos) = r.int_line("Ityp, type indicator")?;
+    if !(1..=3).contains(&ityp) {
+        r.warnings.push(Warning::at(
+            ityp_pos,
+            "ityp",
+            format!(
+                "Ityp is {ityp}; the specification has 1 (point, rotationally symmetric), \
+                 2 (linear) and 3 (point, other symmetry)"
+            ),
+        ));
+    }
+    let (isym, isym_pos) = r.int_line("Isym, symmetry indicator")?;
+    if !(0..=4).contains(&isym) {
+        return Err(ParseError::new(
+            isym_pos,
+            format!(
+                "line {} (Isym, symmetry indicator): {isym} is not a symmetry indicator (0-4)",
+                isym_pos.line
+            ),
+        ));
+    }
+    let isym = isym as i32;
+    let (mc, mc_pos) = r.count_line("Mc, number of C-planes")?;
+    let (dc_deg, dc_pos) = r.float_line("Dc, distance between C-planes")?;
+    let (ng, ng_pos) = r.count_line("Ng, number of intensities per C-plane")?;
+    let (dg_deg, dg_pos) = r.float_line("Dg, distance between gamma angles")?;
+    let report_number = r.text("measurement report number")?;
+    let luminaire_name = r.text("luminaire name")?;
+    let luminaire_number = r.text("luminaire number")?;
+    let file_name = r.text("file name")?;
+    let date_user = r.text("date / user")?;
+    let length_mm = r.float_line("length or diameter of luminaire")?.0;
+    let width_mm = r.float_line("width of luminaire")?.0;
+    let height_mm = r.float_line("height of luminaire")?.0;
+    let luminous_length_mm = r.float_line("length or diameter of luminous area")?.0;
+    let luminous_width_mm = r.float_line("width of luminous area")?.0;
+    let mut luminous_height_mm = [0.0; 4];
+    for (h, plane) in luminous_height_mm
+        .iter_mut()
+        .zip(["C0", "C90", "C180", "C270"])
+    {
+        *h = r
+            .float_line_owned(|| format!("height of luminous area in {plane}"))?
+            .0;
+    }
+    let dff_percent = r.float_line("DFF, downward flux fraction")?.0;
+    let lor_percent = r.float_line("LORL, light output ratio")?.0;
+    let cfli = r
+        .float_line("conversion factor for luminous intensities")?
+        .0;
+    let tilt_deg = r.float_line("tilt of luminaire during measurement")?.0;
+    let (n_sets, n_pos) = r.int_line("n, number of standard lamp sets")?;
+    if n_sets < 0 {
+        return Err(ParseError::new(
+            n_pos,
+            format!(
+                "line {} (n, number of standard lamp sets): {n_sets} is negative \
+                 (absolute photometry is a negative number of lamps inside a set)",
+                n_pos.line
+            ),
+        ));
+    }
+    let remaining_lines = r.lines.len() - r.next;
+    if n_sets as u128 * 6 > remaining_lines as u128 {
+        return Err(ParseError::new(
+            n_pos,
+            format!(
+                "line {} (n, number of standard lamp sets): {n_sets} lamp sets need {} lines \
+                 but the file has only {remaining_lines} more",
+                n_pos.line,
+                n_sets as u128 * 6
+            ),
+        ));
+    }
+    let n_sets = n_sets as usize;
+    if n_sets == 0 {
+        r.warnings.push(Warning::at(
+            n_pos,
+            "no-lamp-sets",
+            "the file declares no lamp set (the specification asks for 1-20)",
+        ));
+    } else if n_sets > 20 {
+        r.warnings.push(Warning::at(
+            n_pos,
+            "many-lamp-sets",
+            format!("{n_sets} lamp sets; the specification allows at most 20"),
+        ));
+    }
+    let mut lamp_sets = Vec::with_capacity(n_sets);
+    for i in 1..=n_sets {
+        let (count, _) = r.int_line_owned(|| format!("lamp set {i}: number of lamps"))?;
+        let count = i32::try_from(count).map_err(|_| {
+            let p = r.last_pos();
+            ParseError::new(
+                p,
+                format!(
+                    "line {} (lamp set {i}: number of lamps): {count} is out of range",
+                    p.line
+                ),
+            )
+        })?;
+        let lamp_type = r.text_owned(|| format!("lamp set {i}: type of lamps"))?;
+        let flux_lm = r
+            .float_line_owned(|| format!("lamp set {i}: total luminous flux"))?
+            .0;
+        let color = r.text_owned(|| format!("lamp set {i}: colour appearance"))?;
+        let cri = r.text_owned(|| format!("lamp set {i}: colour rendering group"))?;
+        let watts = r
+            .float_line_owned(|| format!("lamp set {i}: wattage including ballast"))?
+            .0;
+        lamp_sets.push(LampSet {
+            count,
+            lamp_type,
+            flux_lm,
+            color,
+            cri,
+            watts,
+        });
+    }
+
+    let mut tail = Tail::new(r.lines, r.next);
+    check_tail_counts(isym, mc, mc_pos, ng, ng_pos, &tail)?;
+    let stored = LdtFile::stored_planes(isym, mc);
+
+    let mut direct_ratios = [0.0; 10];
+    for (k, dr) in direct_ratios.iter_mut().enumerate() {
+        *dr = r.tail_number(&mut tail, || {
+            format!(
+                "direct ratio {} of 10 (room index {})",
+                k + 1,
+                ROOM_INDICES[k]
+            )
+        })?;
+    }
+    let c_angles_deg = read_angles(r, &mut tail, mc, "C-angle", 360.0)?;
+    let gamma_angles_deg = read_angles(r, &mut tail, ng, "gamma angle", 180.0)?;
+
+    let mut intensities = Vec::with_capacity(stored);
+    let mut negative: Option<Pos> = None;
+    for p in 0..stored {
+        let mut row = Vec::with_capacity(ng);
+        for g in 0..ng {
+            let v = r.tail_number(&mut tail, || {
+                format!(
+                    "the intensities of stored plane {} of {stored}, gamma index {} of {ng}",
+                    p + 1,
+                    g + 1
+                )
+            })?;
+            if v < 0.0 && negative.is_none() {
+                negative = tail.last_pos();
+            }
+            row.push(v);
+        }
+        intensities.push(row);
+    }
+    if let Some(pos) = negative {
+        r.warnings.push(Warning::at(
+            pos,
+            "negative-intensity",
+            "negative luminous intensity (the first one here)",
+        ));
+    }
+
+    if let Some(pos) = tail.multi {
+        r.warnings.push(Warning::at(
+            pos,
+            "several-values-per-line",
+            "several numeric values on one line (the first such line here); read as a stream",
+        ));
+    }
+    if let Some(first) = tail.next_token() {
+        let mut extra = 1usize;
+        while tail.next_token().is_some() {
+            extra += 1;
+        }
+        r.warnings.push(Warning::at(
+            first.pos(),
+            "trailing-data",
+            format!(
+                "{extra} value(s) after the last intensity, starting with '{}'; ignored",
+                shorten(first.text)
+            ),
+        ));
+    }
+
+    let file = LdtFile {
+        company,
+        ityp: ityp as i32,
+        isym,
+        mc,
+        dc_deg,
+        ng,
+        dg_deg,
+        report_number,
+        luminaire_name,
+        luminaire_number,
+        file_name,
+        date_user,
+        length_mm,
+        width_mm,
+        height_mm,
+        luminous_length_mm,
+        luminous_width_mm,
+        luminous_height_mm,
+        dff_percent,
+        lor_percent,
+        cfli,
+        tilt_deg,
+        lamp_sets,
+        direct_ratios,
+        c_angles_deg,
+        gamma_angles_deg,
+        intensities,
+    };
+    consistency_warnings(&file, dc_pos, dg_pos, mc_pos, &mut r.warnings);
+    long_text_warnings(&file, &mut r.warnings);
+    Ok(file)
+}
+
+/// Reject counts that the rest of the file cannot hold, before allocating for them.
+///
+/// Every value needs at least one character and one separator, so the tail can hold at most
+/// (bytes + 1) / 2 values.
+fn check_tail_counts(
+    isym: i32,
+    mc: usize,
+    mc_pos: Pos,
+    ng: usize,
+    ng_pos: Pos,
+    tail: &Tail<'_>,
+) -> Result<(), ParseError> {
+    let capacity = (tail.remaining_bytes() as u128).div_ceil(2);
+    let stored = LdtFile::stored_planes(isym, mc) as u128;
+    let needed = 10 + mc as u128 + ng as u128 + stored * ng as u128;
+    if needed <= capacity {
+        return Ok(());
+    }
+    // Blame the count that alone overflows the file, else the product.
+    let (pos, field, count) = if mc as u128 > capacity || (ng as u128) <= capacity && mc >= ng {
+        (mc_pos, "Mc, number of C-planes", mc)
+    } else {
+        (ng_pos, "Ng, number of intensities per C-plane", ng)
+    };
+    Err(ParseError::new(
+        pos,
+        format!(
+            "line {} ({field}): {count} is more than the file can hold: Mc {mc} and Ng {ng} \
+             with Isym {isym} need {needed} numeric values after the lamp sets, but the rest \
+             of the file has room for at most {capacity}",
+            pos.line
+        ),
+    ))
+}
+
+fn read_angles(
+    r: &mut Reader<'_>,
+    tail: &mut Tail<'_>,
+    n: usize,
+    what: &str,
+    max: f64,
+) -> Result<Vec<f64>, ParseError> {
+    let mut out: Vec<f64> = Vec::with_capacity(n);
+    for i in 0..n {
+        let v = r.tail_number(tail, || format!("{what} {} of {n}", i + 1))?;
+        let pos = tail.last_pos().unwrap_or(Pos::new(1, 1));
+        if !(0.0..=max).contains(&v) {
+            return Err(ParseError::new(
+                pos,
+                format!("{what} {} of {n}: {v} degrees is outside 0-{max}", i + 1),
+            ));
+        }
+        if let Some(&prev) = out.last()
+            && v <= prev
+        {
+            return Err(ParseError::new(
+                pos,
+                format!(
+                    "{what} {} of {n}: {v} degrees does not increase from {prev} \
+                     (angles must be strictly increasing; is the count right?)",
+                    i + 1
+                ),
+            ));
+        }
+        out.push(v);
+    }
+    Ok(out)
+}
+
+fn consistency_warnings(
+    f: &LdtFile,
+    dc_pos: Pos,
+    dg_pos: Pos,
+    mc_pos: Pos,
+    warnings: &mut Vec<Warning>,
+) {
+    let step_check =
+        |list: &[f64], step: f64, name: &str, pos: Pos, warnings: &mut Vec<Warning>| {
+            if step == 0.0 || list.len() < 2 {
+                return;
+            }
+            let tol = 1e-3_f64.max(step.abs() * 1e-4);
+            if let Some(w) = list.windows(2).find(|w| ((w[1] - w[0]) - step).abs() > tol) {
+                warnings.push(Warning::at(
+                    pos,
+                    "step-mismatch",
+                    format!(
+                        "{name} is {step} but the angle list steps from {} to {}; the list is used",
+                        w[0], w[1]
+                    ),
+                ));
+            }
+        };
+    step_check(&f.c_angles_deg, f.dc_deg, "Dc", dc_pos, warnings);
+    step_check(&f.gamma_angles_deg, f.dg_deg, "Dg", dg_pos, warnings);
+    let divisor = match f.isym {
+        2 | 3 => 2,
+        4 => 4,
+        _ => 1,
+    };
+    if !f.mc.is_multiple_of(divisor) {
+        warnings.push(Warning::at(
+            mc_pos,
+            "mc-symmetry",
+            format!(
+                "Mc {} is not divisible by {divisor} as Isym {} requires; {} planes are read",
+                f.mc,
+                f.isym,
+                LdtFile::stored_planes(f.isym, f.mc)
+            ),
+        ));
+    }
+}
+
+fn long_text_warnings(f: &LdtFile, warnings: &mut Vec<Warning>) {
+    let mut fields: Vec<(u32, &str, &str)> = vec![
+        (1, "company identification", &f.company),
+        (8, "measurement report number", &f.report_number),
+        (9, "luminaire name", &f.luminaire_name),
+        (10, "luminaire number", &f.luminaire_number),
+        (11, "file name", &f.file_name),
+        (12, "date / user", &f.date_user),
+    ];
+    for (i, set) in f.lamp_sets.iter().enumerate() {
+        let base = 26 + 6 * i as u32;
+        fields.push((base + 2, "type of lamps", &set.lamp_type));
+        fields.push((base + 4, "colour appearance", &set.color));
+        fields.push((base + 5, "colour rendering group", &set.cri));
+    }
+    for (line, name, value) in fields {
+        let n = value.chars().count();
+        if n > TEXT_LIMIT {
+            warnings.push(Warning::at(
+                Pos::new(line, TEXT_LIMIT as u32 + 1),
+                "long-text",
+                format!(
+                    "line {line} ({name}) has {n} characters; the specification allows {TEXT_LIMIT}"
+                ),
+            ));
+        }
+    }
+}
+
+fn shorten(s: &str) -> String {
+    if s.chars().count() > 20 {
+        let mut t: String = s.chars().take(20).collect();
+        t.push('…');
+        t
+    } else {
+        s.to_string()
+    }
+}
+
+/// 1-based character column of a byte offset in a line.
+fn column(line: &str, byte: usize) -> u32 {
+    line.get(..byte).map_or(byte, |s| s.chars().count()) as u32 + 1
+}
+
+/// Line-by-line reader for the header, collecting warnings.
+struct Reader<'a> {
+    lines: &'a [(usize, &'a str)],
+    next: usize,
+    warnings: Vec<Warning>,
+    /// Where the first decimal comma was, and in which field.
+    comma: Option<(Pos, String)>,
+    commas: usize,
+}
+
+impl<'a> Reader<'a> {
+    /// Position of the line last read.
+    fn last_pos(&self) -> Pos {
+        Pos::new(self.next as u32, 1)
+    }
+
+    fn line(&mut self, field: &dyn Fn() -> String) -> Result<(u32, &'a str), ParseError> {
+        match self.lines.get(self.next) {
+            Some(&(_, text)) => {
+                self.next += 1;
+                Ok((self.next as u32, text))
+            }
+            None => {
+                let last = self.lines.len() as u32;
+                let col = self
+                    .lines
+                    .last()
+                    .map_or(1, |(_, t)| t.chars().count() as u32 + 1);
+                Err(ParseError::new(
+                    Pos::new(last.max(1), col),
+                    format!(
+                        "file ended at line {last} while reading line {} ({})",
+                        last + 1,
+                        field()
+                    ),
+                ))
+            }
+        }
+    }
+
+    fn text(&mut self, field: &str) -> Result<String, ParseError> {
+        self.text_owned(|| field.to_string())
+    }
+
+    fn text_owned(&mut self, field: impl Fn() -> String) -> Result<String, ParseError> {
+        Ok(self.line(&field)?.1.to_string())
+    }
+
+    /// A header line holding one number: its value and the position of the value.
+    fn number_line(&mut self, field: &dyn Fn() -> String) -> Result<(Number, Pos), ParseError> {
+        let (line_no, text) = self.line(field)?;
+        let start = text.len() - text.trim_start().len();
+        let pos = Pos::new(line_no, column(text, start));
+        let tok = text.trim();
+        if tok.is_empty() {
+            self.warnings.push(Warning::at(
+                pos,
+                "empty-number",
+                format!("line {line_no} ({}) is empty; read as 0", field()),
+            ));
+            return Ok((
+                Number {
+                    value: 0.0,
+                    comma: false,
+                    integral: true,
+                },
+                pos,
+            ));
+        }
+        if tok.contains(|c: char| c.is_ascii_whitespace()) {
+            return Err(ParseError::new(
+                pos,
+                format!(
+                    "line {line_no} ({}): expected one value, found '{}'",
+                    field(),
+                    shorten(tok)
+                ),
+            ));
+        }
+        let n = parse_number(tok).map_err(|e| {
+            ParseError::new(
+                pos,
+                format!(
+                    "line {line_no} ({}): {}, found '{}'",
+                    field(),
+                    e.describe(),
+                    shorten(tok)
+                ),
+            )
+        })?;
+        if n.comma {
+            self.note_comma(pos, field);
+        }
+        Ok((n, pos))
+    }
+
+    fn note_comma(&mut self, pos: Pos, field: &dyn Fn() -> String) {
+        self.commas += 1;
+        if self.comma.is_none() {
+            self.comma = Some((pos, field()));
+        }
+    }
+
+    fn float_line(&mut self, field: &str) -> Result<(f64, Pos), ParseError> {
+        self.float_line_owned(|| field.to_string())
+    }
+
+    fn float_line_owned(&mut self, field: impl Fn() -> String) -> Result<(f64, Pos), ParseError> {
+        let (n, pos) = self.number_line(&field)?;
+        Ok((n.value, pos))
+    }
+
+    fn int_line(&mut self, field: &str) -> Result<(i64, Pos), ParseError> {
+        self.int_line_owned(|| field.to_string())
+    }
+
+    fn int_line_owned(&mut self, field: impl Fn() -> String) -> Result<(i64, Pos), ParseError> {
+        let (n, pos) = self.number_line(&field)?;
+        if n.value.fract() != 0.0 || n.value.abs() > 9.0e15 {
+            return Err(ParseError::new(
+                pos,
+                format!(
+                    "line {} ({}): expected an integer, found '{}'",
+                    pos.line,
+                    field(),
+                    n.value
+                ),
+            ));
+        }
+        if !n.integral {
+            self.warnings.push(Warning::at(
+                pos,
+                "integer-as-decimal",
+                format!(
+                    "line {} ({}) is an integer written with a fraction or exponent",
+                    pos.line,
+                    field()
+                ),
+            ));
+        }
+        Ok((n.value as i64, pos))
+    }
+
+    /// A count that must be at least 1.
+    fn count_line(&mut self, field: &str) -> Result<(usize, Pos), ParseError> {
+        let (v, pos) = self.int_line(field)?;
+        if v < 1 {
+            return Err(ParseError::new(
+                pos,
+                format!(
+                    "line {} ({field}): {v} is not a count (at least 1)",
+                    pos.line
+                ),
+            ));
+        }
+        Ok((v as usize, pos))
+    }
+
+    /// The next number of the numeric tail.
+    fn tail_number<'t>(
+        &mut self,
+        tail: &mut Tail<'t>,
+        field: impl Fn() -> String,
+    ) -> Result<f64, ParseError> {
+        let Some(tok) = tail.next_token() else {
+            let (line, col) = tail.end();
+            return Err(ParseError::new(
+                Pos::new(line, col),
+                format!("file ended at line {line} while reading {}", field()),
+            ));
+        };
+        match parse_number(tok.text) {
+            Ok(n) => {
+                if n.comma {
+                    self.note_comma(tok.pos(), &field);
+                }
+                Ok(n.value)
+            }
+            Err(e) => Err(ParseError::new(
+                tok.pos(),
+                format!(
+                    "{}: {}, found '{}'",
+                    field(),
+                    match e {
+                        NumberError::NotANumber => "expected a number",
+                        NumberError::NotFinite => e.describe(),
+                    },
+                    shorten(tok.text)
+                ),
+            )),
+        }
+    }
+}
+
+/// One whitespace-separated token of the numeric tail.
+#[derive(Clone, Copy)]
+struct Token<'a> {
+    text: &'a str,
+    /// 0-based index into the line list.
+    line_idx: usize,
+    /// The full line, for the column.
+    line: &'a str,
+    /// Byte offset of the token in its line.
+    byte: usize,
+}
+
+impl Token<'_> {
+    fn pos(&self) -> Pos {
+        Pos::new(self.line_idx as u32 + 1, column(self.line, self.byte))
+    }
+}
+
+/// The numeric tail as a stream of tokens, across line ends.
+struct Tail<'a> {
+    lines: &'a [(usize, &'a str)],
+    line_idx: usize,
+    byte: usize,
+    tokens_on_line: usize,
+    last: Option<Token<'a>>,
+    /// The first line that held more than one value.
+    multi: Option<Pos>,
+}
+
+impl<'a> Tail<'a> {
+    fn new(lines: &'a [(usize, &'a str)], first_line: usize) -> Self {
+        Tail {
+            lines,
+            line_idx: first_line,
+            byte: 0,
+            tokens_on_line: 0,
+            last: None,
+            multi: None,
+        }
+    }
+
+    fn remaining_bytes(&self) -> usize {
+        self.lines[self.line_idx.min(self.lines.len())..]
+            .iter()
+            .map(|(_, t)| t.len() + 1)
+            .sum()
+    }
+
+    fn next_token(&mut self) -> Option<Token<'a>> {
+        while let Some(&(_, line)) = self.lines.get(self.line_idx) {
+            let bytes = line.as_bytes();
+            let mut i = self.byte;
+            while i < bytes.len() && bytes[i].is_ascii_whitespace() {
+                i += 1;
+            }
+            if i == bytes.len() {
+                self.line_idx += 1;
+                self.byte = 0;
+                self.tokens_on_line = 0;
+                continue;
+            }
+            let start = i;
+            while i < bytes.len() && !bytes[i].is_ascii_whitespace() {
+                i += 1;
+            }
+            self.byte = i;
+            self.tokens_on_line += 1;
+            let tok = Token {
+                text: &line[start..i],
+                line_idx: self.line_idx,
+                line,
+                byte: start,
+            };
+            if self.tokens_on_line == 2 && self.multi.is_none() {
+                self.multi = Some(tok.pos());
+            }
+            self.last = Some(tok);
+            return Some(tok);
+        }
+        None
+    }
+
+    fn last_pos(&self) -> Option<Pos> {
+        self.last.map(|t| t.pos())
+    }
+
+    /// Line and column just after the last character of the file.
+    fn end(&self) -> (u32, u32) {
+        match self.lines.last() {
+            Some((_, t)) => (self.lines.len() as u32, t.chars().count() as u32 + 1),
+            None => (1, 1),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A small valid file: Isym 4, Mc 4 (C0, C90, C180, C270), Ng 3, one lamp set.
+    fn sample() -> String {
+        let mut l: Vec<String> = vec![
+            "ACME".into(),
+            "1".into(),
+            "4".into(),
+            "4".into(),
+            "90".into(),
+            "3".into(),
+            "45".into(),
+            "R1".into(),
+            "Lum".into(),
+            "N1".into(),
+            "f.ldt".into(),
+            "2026".into(),
+        ];
+        for v in [
+            "100", "50", "20", "90", "40", "5", "5", "5", "5", "70", "80", "1", "0",
+        ] {
+            l.push(v.into());
+        }
+        l.push("1".into());
+        for v in ["-1", "LED", "1000", "3000K", "1B", "12.5"] {
+            l.push(v.into());
+        }
+        for k in 0..10 {
+            l.push(format!("0.{k}"));
+        }
+        for v in ["0", "90", "180", "270", "0", "45", "90"] {
+            l.push(v.into());
+        }
+        for v in ["300", "200", "0", "310", "190", "0"] {
+            l.push(v.into());
+        }
+        l.join("\r\n") + "\r\n"
+    }
+
+    fn ok(s: &str) -> Parsed<LdtFile> {
+        parse(s.as_bytes()).unwrap_or_else(|e| panic!("{e}\n{s}"))
+    }
+
+    fn err(s: &str) -> ParseError {
+        parse(s.as_bytes()).expect_err("should fail")
+    }
+
+    fn codes(p: &Parsed<LdtFile>) -> Vec<&str> {
+        p.warnings.iter().map(|w| w.code.as_str()).collect()
+    }
+
+    fn replace_line(s: &str, line: usize, with: &str) -> String {
+        let mut l: Vec<&str> = s.split("\r\n").collect();
+        l[line - 1] = with;
+        l.join("\r\n")
+    }
+
+    #[test]
+    fn reads_every_field() {
+        let p = ok(&sample());
+        assert!(p.warnings.is_empty(), "{:?}", p.warnings);
+        let f = p.value;
+        assert_eq!(f.company, "ACME");
+        assert_eq!((f.ityp, f.isym, f.mc, f.ng), (1, 4, 4, 3));
+        assert_eq!((f.dc_deg, f.dg_deg), (90.0, 45.0));
+        assert_eq!(f.luminaire_name, "Lum");
+        assert_eq!(f.luminous_height_mm, [5.0; 4]);
+        assert_eq!(
+            (f.dff_percent, f.lor_percent, f.cfli, f.tilt_deg),
+            (70.0, 80.0, 1.0, 0.0)
+        );
+        assert_eq!(f.lamp_sets.len(), 1);
+        assert_eq!(f.lamp_sets[0].count, -1);
+        assert_eq!(f.lamp_sets[0].watts, 12.5);
+        assert_eq!(f.direct_ratios[9], 0.9);
+        assert_eq!(f.c_angles_deg, vec![0.0, 90.0, 180.0, 270.0]);
+        assert_eq!(
+            f.intensities,
+            vec![vec![300.0, 200.0, 0.0], vec![310.0, 190.0, 0.0]]
+        );
+    }
+
+    #[test]
+    fn comma_decimals_and_stream_tail() {
+        let s = sample()
+            .replace("12.5", "12,5")
+            .replace("0.1\r\n0.2", "0,1 0,2");
+        let p = ok(&s);
+        assert_eq!(p.value.lamp_sets[0].watts, 12.5);
+        assert_eq!(p.value.direct_ratios[1], 0.1);
+        assert_eq!(p.value.direct_ratios[2], 0.2);
+        let c = codes(&p);
+        assert!(
+            c.contains(&"comma-decimal") && c.contains(&"several-values-per-line"),
+            "{c:?}"
+        );
+        let w = p
+            .warnings
+            .iter()
+            .find(|w| w.code == "comma-decimal")
+            .unwrap();
+        assert_eq!(w.pos, Some(Pos::new(32, 1)));
+        assert!(w.message.contains("3 values"), "{}", w.message);
+    }
+
+    #[test]
+    fn header_errors_name_line_and_field() {
+        let e = err(&replace_line(&sample(), 4, "abc"));
+        assert_eq!(e.pos, Pos::new(4, 1));
+        assert_eq!(
+            e.message,
+            "line 4 (Mc, number of C-planes): expected a number, found 'abc'"
+        );
+        let e = err(&replace_line(&sample(), 4, "  2.5"));
+        assert_eq!(e.pos, Pos::new(4, 3));
+        assert!(e.message.contains("expected an integer"), "{e}");
+        let e = err(&replace_line(&sample(), 3, "5"));
+        assert!(
+            e.message.contains("Isym") && e.message.contains("0-4"),
+            "{e}"
+        );
+        let e = err(&replace_line(&sample(), 22, "NaN"));
+        assert_eq!(e.pos.line, 22);
+        assert!(
+            e.message.contains("DFF") && e.message.contains("finite"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn absurd_counts_fail_before_allocating() {
+        let e = err(&replace_line(&sample(), 4, "1000000000"));
+        assert_eq!(e.pos, Pos::new(4, 1));
+        assert!(e.message.contains("more than the file can hold"), "{e}");
+        let e = err(&replace_line(&sample(), 6, "1000000000"));
+        assert_eq!(e.pos, Pos::new(6, 1));
+        let e = err(&replace_line(&sample(), 26, "1000000000"));
+        assert_eq!(e.pos, Pos::new(26, 1));
+        assert!(e.message.contains("lamp sets need"), "{e}");
+    }
+
+    #[test]
+    fn truncation_names_what_was_being_read() {
+        let s = sample();
+        let cut: Vec<&str> = s.split("\r\n").take(53).collect();
+        let e = err(&cut.join("\r\n"));
+        assert_eq!(e.pos, Pos::new(53, 4));
+        assert_eq!(
+            e.message,
+            "file ended at line 53 while reading the intensities of stored plane 2 of 2, gamma index 2 of 3"
+        );
+        let cut: Vec<&str> = s.split("\r\n").take(10).collect();
+        let e = err(&cut.join("\r\n"));
+        assert!(e.message.contains("line 11 (file name)"), "{e}");
+    }
+
+    #[test]
+    fn angles_must_increase_and_stay_in_range() {
+        let s = sample().replace(
+            "\r\n0\r\n90\r\n180\r\n270\r\n",
+            "\r\n0\r\n180\r\n90\r\n270\r\n",
+        );
+        let e = err(&s);
+        assert_eq!(e.pos.line, 45);
+        assert!(
+            e.message.contains("C-angle 3 of 4") && e.message.contains("increas"),
+            "{e}"
+        );
+        let s = replace_line(&sample(), 49, "190");
+        let e = err(&s);
+        assert!(
+            e.message.contains("gamma angle 3 of 3") && e.message.contains("0-180"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn warnings_for_usable_oddities() {
+        let s = replace_line(&sample(), 2, "0");
+        assert_eq!(codes(&ok(&s)), vec!["ityp"]);
+        let s = sample().trim_end().to_string() + "\r\n12 13\r\n";
+        let p = ok(&s);
+        let w = p
+            .warnings
+            .iter()
+            .find(|w| w.code == "trailing-data")
+            .unwrap();
+        assert_eq!(w.pos, Some(Pos::new(56, 1)));
+        assert!(w.message.starts_with("2 value(s)"), "{}", w.message);
+        let s = sample().trim_end().to_string();
+        assert_eq!(codes(&ok(&s)), vec!["no-final-newline"]);
+        let s = replace_line(&sample(), 5, "30");
+        assert_eq!(codes(&ok(&s)), vec!["step-mismatch"]);
+        let s = replace_line(&sample(), 4, "6");
+        let e = err(&s); // 6 planes listed? No: only 4 angles, so the gammas shift in.
+        assert!(e.message.contains("C-angle 5 of 6"), "{e}");
+    }
 }
