@@ -296,3 +296,216 @@ proptest! {
         prop_assert_eq!(back.value, f);
     }
 }
+
+fn read_fixture(
+    rel: &str,
+) -> Result<candela_formats::Parsed<LdtFile>, candela_formats::ParseError> {
+    ldt::parse(&std::fs::read(fixture(rel)).unwrap_or_else(|e| panic!("{rel}: {e}")))
+}
+
+#[test]
+fn synthetic_quirks_read_like_the_original_with_one_warning() {
+    let original = read_fixture("corpus/ldt/luxpy__Testlamp_Isym4_43cef5d7.ldt").unwrap();
+    assert!(original.warnings.is_empty());
+    let base = original.value;
+    // (fixture, expected warning codes, same record as the original?)
+    let cases: &[(&str, &[&str], bool)] = &[
+        ("comma_decimals.ldt", &["comma-decimal"], true),
+        ("bom.ldt", &["bom"], true),
+        ("latin1.ldt", &["latin1"], false),
+        ("crlf.ldt", &[], true),
+        ("cr_only.ldt", &[], true),
+        ("mixed_line_ends.ldt", &["mixed-line-ends"], true),
+        ("no_final_newline.ldt", &["no-final-newline"], true),
+        ("trailing_garbage.ldt", &["trailing-data"], true),
+        ("ityp0.ldt", &["ityp"], false),
+        ("negative_lamp_count.ldt", &[], false),
+        ("two_lamp_sets.ldt", &[], false),
+        ("values_on_one_line.ldt", &["several-values-per-line"], true),
+        ("empty_text_fields.ldt", &[], false),
+        ("dc_inconsistent.ldt", &["step-mismatch"], false),
+        ("padded_numbers.ldt", &[], true),
+        ("ng_one_too_small.ldt", &["trailing-data"], false),
+    ];
+    for &(file, codes, same) in cases {
+        let p = read_fixture(&format!("ldt/{file}")).unwrap_or_else(|e| panic!("{file}: {e}"));
+        let got: Vec<&str> = p.warnings.iter().map(|w| w.code.as_str()).collect();
+        assert_eq!(got, codes, "{file}");
+        if same {
+            assert_eq!(p.value, base, "{file}");
+        }
+    }
+    let get = |f: &str| read_fixture(&format!("ldt/{f}")).unwrap().value;
+    assert_eq!(
+        get("latin1.ldt").luminaire_name,
+        format!("{} 24\u{b0}", base.luminaire_name)
+    );
+    assert_eq!(get("ityp0.ldt").ityp, 0);
+    assert_eq!(get("negative_lamp_count.ldt").lamp_sets[0].count, -1);
+    let two = get("two_lamp_sets.ldt");
+    assert_eq!(two.lamp_sets.len(), 2);
+    assert_eq!(two.lamp_sets[0], base.lamp_sets[0]);
+    assert_eq!(
+        (two.lamp_sets[1].flux_lm, two.lamp_sets[1].color.as_str()),
+        (3400.0, "4000")
+    );
+    assert_eq!(two.intensities, base.intensities);
+    assert_eq!(get("empty_text_fields.ldt").luminaire_number, "");
+    assert_eq!(get("dc_inconsistent.ldt").dc_deg, 30.0);
+    let w = &read_fixture("ldt/trailing_garbage.ldt").unwrap().warnings[0];
+    assert_eq!(w.pos.map(|p| p.line), Some(219));
+    assert!(w.message.starts_with("4 value(s)"), "{}", w.message);
+}
+
+#[test]
+fn invalid_fixtures_fail_with_line_column_and_field() {
+    // (fixture, line, column, words the message must contain)
+    let cases: &[(&str, u32, u32, &str)] = &[
+        (
+            "truncated_intensities.ldt",
+            115,
+            6,
+            "file ended at line 115 while reading the intensities of stored plane 2 of 7, gamma index 12 of 19",
+        ),
+        (
+            "truncated_header.ldt",
+            20,
+            2,
+            "while reading line 21 (height of luminous area in C270)",
+        ),
+        (
+            "truncated_lamp_set.ldt",
+            29,
+            5,
+            "while reading line 30 (lamp set 1: colour appearance)",
+        ),
+        (
+            "wrong_count_mc.ldt",
+            67,
+            1,
+            "C-angle 25 of 28: 0 degrees does not increase from 345",
+        ),
+        (
+            "wrong_count_ng.ldt",
+            86,
+            1,
+            "gamma angle 20 of 20: 379.5 degrees is outside 0-180",
+        ),
+        (
+            "non_numeric_mc.ldt",
+            4,
+            1,
+            "line 4 (Mc, number of C-planes): expected a number, found 'abc'",
+        ),
+        (
+            "non_numeric_intensity.ldt",
+            91,
+            1,
+            "stored plane 1 of 7, gamma index 6 of 19: expected a number, found '12.3x'",
+        ),
+        ("nan_intensity.ldt", 93, 1, "expected a finite number"),
+        (
+            "inf_dff.ldt",
+            22,
+            1,
+            "line 22 (DFF, downward flux fraction): expected a finite number",
+        ),
+        ("overflow_intensity.ldt", 94, 1, "found '1e999'"),
+        (
+            "absurd_mc.ldt",
+            4,
+            1,
+            "line 4 (Mc, number of C-planes): 1000000000 is more than the file can hold",
+        ),
+        (
+            "absurd_ng.ldt",
+            6,
+            1,
+            "line 6 (Ng, number of intensities per C-plane): 1000000000 is more than the file can hold",
+        ),
+        (
+            "absurd_lamp_sets.ldt",
+            26,
+            1,
+            "1000000000 lamp sets need 6000000000 lines",
+        ),
+        ("negative_lamp_sets.ldt", 26, 1, "-1 is negative"),
+        (
+            "decreasing_c_angles.ldt",
+            49,
+            1,
+            "C-angle 7 of 24: 75 degrees does not increase from 90",
+        ),
+        (
+            "repeated_gamma_angle.ldt",
+            70,
+            1,
+            "gamma angle 4 of 19: 10 degrees does not increase from 10",
+        ),
+        (
+            "gamma_out_of_range.ldt",
+            85,
+            1,
+            "gamma angle 19 of 19: 190 degrees is outside 0-180",
+        ),
+        (
+            "c_out_of_range.ldt",
+            66,
+            1,
+            "C-angle 24 of 24: 400 degrees is outside 0-360",
+        ),
+        (
+            "isym5.ldt",
+            3,
+            1,
+            "line 3 (Isym, symmetry indicator): 5 is not a symmetry indicator (0-4)",
+        ),
+        ("isym_negative.ldt", 3, 1, "-1 is not a symmetry indicator"),
+        (
+            "mc_not_divisible_isym2.ldt",
+            4,
+            1,
+            "23 is not divisible by 2 as Isym 2 requires",
+        ),
+        (
+            "mc_not_divisible_isym3.ldt",
+            4,
+            1,
+            "35 is not divisible by 2 as Isym 3 requires",
+        ),
+        (
+            "mc_not_divisible_isym4.ldt",
+            4,
+            1,
+            "25 is not divisible by 4 as Isym 4 requires",
+        ),
+        ("ng_zero.ldt", 6, 1, "0 is not a count"),
+        ("empty.ldt", 1, 1, "empty"),
+        ("blank_lines.ldt", 1, 1, "empty or blank"),
+        (
+            "binary_garbage.ldt",
+            2,
+            1,
+            "line 2 (Ityp, type indicator): expected a number",
+        ),
+        (
+            "ies_file.ldt",
+            2,
+            1,
+            "line 2 (Ityp, type indicator): expected one value",
+        ),
+    ];
+    let mut listed: Vec<String> = cases.iter().map(|c| c.0.to_string()).collect();
+    listed.sort();
+    let mut on_disk: Vec<String> = std::fs::read_dir(fixture("ldt/invalid"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    on_disk.sort();
+    assert_eq!(listed, on_disk, "every invalid fixture is checked");
+    for &(file, line, column, words) in cases {
+        let e = read_fixture(&format!("ldt/invalid/{file}")).expect_err(file);
+        assert_eq!((e.pos.line, e.pos.column), (line, column), "{file}: {e}");
+        assert!(e.message.contains(words), "{file}: {e}");
+    }
+}

@@ -9,6 +9,7 @@ mod parse;
 mod write;
 
 pub use parse::parse;
+pub(crate) use write::Num as write_num;
 pub use write::write;
 
 use serde::{Deserialize, Serialize};

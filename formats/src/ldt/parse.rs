@@ -42,7 +42,7 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<LdtFile>, ParseError> {
     if src.trim().is_empty() {
         return Err(ParseError::new(
             Pos::new(1, 1),
-            "the file is empty: an EULUMDAT file has at least 42 lines",
+            "the file is empty or blank: an EULUMDAT file has at least 42 lines",
         ));
     }
     let lines = text::lines(src);
@@ -144,7 +144,9 @@ fn read_file(r: &mut Reader<'_>) -> Result<LdtFile, ParseError> {
         ));
     }
     let remaining_lines = r.lines.len() - r.next;
-    if n_sets as u128 * 6 > remaining_lines as u128 {
+    // A count the rest of the file cannot hold even at one line per set is absurd; a count
+    // that is merely too large is caught line by line, with a message saying where.
+    if n_sets as u128 > remaining_lines as u128 {
         return Err(ParseError::new(
             n_pos,
             format!(
@@ -201,6 +203,7 @@ fn read_file(r: &mut Reader<'_>) -> Result<LdtFile, ParseError> {
         });
     }
 
+    check_mc_symmetry(isym, mc, mc_pos)?;
     let mut tail = Tail::new(r.lines, r.next);
     check_tail_counts(isym, mc, mc_pos, ng, ng_pos, &tail)?;
     let stored = LdtFile::stored_planes(isym, mc);
@@ -261,7 +264,8 @@ fn read_file(r: &mut Reader<'_>) -> Result<LdtFile, ParseError> {
             first.pos(),
             "trailing-data",
             format!(
-                "{extra} value(s) after the last intensity, starting with '{}'; ignored",
+                "{extra} value(s) after the last intensity, starting with '{}'; ignored \
+                 (if they are numbers, check that Mc, Ng and Isym match the data)",
                 shorten(first.text)
             ),
         ));
@@ -396,23 +400,58 @@ fn consistency_warnings(
         };
     step_check(&f.c_angles_deg, f.dc_deg, "Dc", dc_pos, warnings);
     step_check(&f.gamma_angles_deg, f.dg_deg, "Dg", dg_pos, warnings);
-    let divisor = match f.isym {
-        2 | 3 => 2,
-        4 => 4,
-        _ => 1,
+    // The stored planes must end on the symmetry plane: C180 for Isym 2, C90 for Isym 3
+    // (which starts at C270) and Isym 4.
+    let (start, end) = match f.isym {
+        2 => (0.0, 180.0),
+        3 => (270.0, 90.0),
+        4 => (0.0, 90.0),
+        _ => return,
     };
-    if !f.mc.is_multiple_of(divisor) {
+    let stored = f.stored_c_angles_deg();
+    let ok = stored
+        .as_ref()
+        .is_some_and(|s| s.first() == Some(&start) && s.last() == Some(&end));
+    if !ok {
+        let got = match &stored {
+            Some(s) => format!(
+                "C{} to C{}",
+                s.first().copied().unwrap_or(f64::NAN),
+                s.last().copied().unwrap_or(f64::NAN)
+            ),
+            None => "no C270 in the list".to_string(),
+        };
         warnings.push(Warning::at(
             mc_pos,
-            "mc-symmetry",
+            "symmetry-planes",
             format!(
-                "Mc {} is not divisible by {divisor} as Isym {} requires; {} planes are read",
-                f.mc,
-                f.isym,
-                LdtFile::stored_planes(f.isym, f.mc)
+                "Isym {} stores the planes C{start} to C{end}, but the C-angle list gives {got}",
+                f.isym
             ),
         ));
     }
+}
+
+/// Isym 2 and 3 mirror the plane list about a plane, so Mc is even; Isym 4 mirrors it
+/// twice, so Mc is a multiple of 4. Otherwise the stored planes cannot end on the symmetry
+/// plane and the file is inconsistent.
+fn check_mc_symmetry(isym: i32, mc: usize, mc_pos: Pos) -> Result<(), ParseError> {
+    let divisor = match isym {
+        2 | 3 => 2,
+        4 => 4,
+        _ => return Ok(()),
+    };
+    if mc.is_multiple_of(divisor) {
+        return Ok(());
+    }
+    Err(ParseError::new(
+        mc_pos,
+        format!(
+            "line {} (Mc, number of C-planes): {mc} is not divisible by {divisor} as Isym {isym} \
+             requires (the planes of a mirror symmetric list pair up)",
+            mc_pos.line
+        ),
+    ))
 }
 
 fn long_text_warnings(f: &LdtFile, warnings: &mut Vec<Warning>) {
@@ -943,8 +982,17 @@ mod tests {
         assert_eq!(codes(&ok(&s)), vec!["no-final-newline"]);
         let s = replace_line(&sample(), 5, "30");
         assert_eq!(codes(&ok(&s)), vec!["step-mismatch"]);
-        let s = replace_line(&sample(), 4, "6");
-        let e = err(&s); // 6 planes listed? No: only 4 angles, so the gammas shift in.
-        assert!(e.message.contains("C-angle 5 of 6"), "{e}");
+        let s = replace_line(&sample(), 4, "8");
+        let e = err(&s); // 8 planes declared, 4 listed: the gammas shift in.
+        assert!(e.message.contains("C-angle 5 of 8"), "{e}");
+        let e = err(&replace_line(&sample(), 4, "6"));
+        assert_eq!(e.pos, Pos::new(4, 1));
+        assert!(e.message.contains("not divisible by 4 as Isym 4"), "{e}");
+        let s = sample().replace(
+            "\r\n0\r\n90\r\n180\r\n270\r\n",
+            "\r\n0\r\n80\r\n180\r\n270\r\n",
+        );
+        let p = ok(&s);
+        assert_eq!(codes(&p), vec!["step-mismatch", "symmetry-planes"]);
     }
 }
