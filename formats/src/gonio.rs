@@ -131,13 +131,16 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
         let key = key.trim();
         let value = value.trim();
         let value_col = column_of(line, value);
+        // A known key twice is ambiguous; other keys (notes, say) may repeat.
         if let Some(&(_, first)) = seen.iter().find(|(k, _)| *k == key) {
             return Err(ParseError::new(
                 Pos::new(line_no, column_of(line, key)),
                 format!("metadata key '{key}' is given twice (first on line {first})"),
             ));
         }
-        seen.push((key, line_no));
+        if KEYS.contains(&key) {
+            seen.push((key, line_no));
+        }
         let pos = Pos::new(line_no, value_col);
         match key {
             "name" => log.name = Some(value.to_string()),
@@ -161,10 +164,20 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
         ));
     }
     let base = lines[body].0;
-    let line_base = body as u32; // physical line = line_base + csv line
-    let raw_line = |csv_line: u64| -> &str {
-        let idx = line_base as usize + csv_line as usize - 1;
-        lines.get(idx).map_or("", |&(_, l)| l)
+    let line_base = body as u32;
+    // The line of a CSV record from its byte offset. (csv's own line count lags by one
+    // after a CRLF, so it is not used.) The offset may point at the end of the previous
+    // line; skip line-end bytes first.
+    let line_at = |pos: Option<&csv::Position>| -> (u32, &str) {
+        let mut at = base + pos.map_or(0, |p| p.byte() as usize);
+        let b = src.as_bytes();
+        while at < b.len() && (b[at] == b'\r' || b[at] == b'\n') {
+            at += 1;
+        }
+        let idx = lines
+            .partition_point(|&(off, _)| off <= at)
+            .saturating_sub(1);
+        (idx as u32 + 1, lines.get(idx).map_or("", |&(_, l)| l))
     };
 
     let mut rdr = csv::ReaderBuilder::new()
@@ -181,8 +194,7 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
         Some(Err(e)) => return Err(csv_error(&e, line_base)),
         None => unreachable_header(line_base)?,
     };
-    let header_line = line_base + header.position().map_or(1, |p| p.line() as u32);
-    let header_raw = raw_line(u64::from(header_line - line_base));
+    let (header_line, header_raw) = line_at(header.position());
     let mut slots: [Option<usize>; 6] = [None; 6];
     for (i, name) in header.iter().enumerate() {
         let pos = Pos::new(header_line, field_column(header_raw, i));
@@ -221,9 +233,7 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
     let mut negative_lux: Option<(Pos, usize)> = None;
     for rec in records {
         let rec = rec.map_err(|e| csv_error(&e, line_base))?;
-        let csv_line = rec.position().map_or(1, |p| p.line());
-        let line_no = line_base + csv_line as u32;
-        let raw = raw_line(csv_line);
+        let (line_no, raw) = line_at(rec.position());
         if rec.len() == 1 && rec[0].is_empty() {
             continue; // a blank line
         }
