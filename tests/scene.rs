@@ -7,6 +7,8 @@ use candela::mesh::{self, Mesh, RefineRule};
 use candela::scene::{self, Scene, SceneError};
 use glam::DVec3;
 
+use proptest::prelude::*;
+
 use crate::util::{fixture, test_dir};
 
 fn scenes() -> PathBuf {
@@ -865,4 +867,98 @@ fn missing_scene_file_is_a_clear_error() {
         e.starts_with("/nonexistent/x.toml: error: cannot read the scene file"),
         "{e}"
     );
+}
+
+#[test]
+fn two_sided_obj_faces_get_a_back() {
+    let d = test_dir("scene-two-sided");
+    write(
+        &d,
+        "q.obj",
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n",
+    );
+    let s = Scene::from_str(
+        "[[object]]\nobj = \"q.obj\"\ntwo_sided = true\n[mesh]\npatch_size = 0.5\n",
+        &d,
+    )
+    .unwrap();
+    let (m, report) = mesh::build_with_report(&s).unwrap();
+    m.validate().unwrap();
+    assert_eq!(m.patches.len(), 8);
+    assert_eq!(report.back_to_back, 1);
+    assert!(m.patches[..4].iter().all(|p| p.normal == DVec3::Z));
+    assert!(m.patches[4..].iter().all(|p| p.normal == DVec3::NEG_Z));
+    let e = err("[[object]]\nbuiltin = \"table\"\ntwo_sided = true\n");
+    assert!(
+        e.starts_with("scene.toml:3:13: error: key 'two_sided' applies to OBJ objects only"),
+        "{e}"
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Any box room, any patch size: patches cover the faces exactly, edges stay within
+    /// the patch size, the mesh validates.
+    #[test]
+    fn prop_room_mesh_covers_exactly(x in 0.1..10.0f64, y in 0.1..10.0f64, z in 0.1..10.0f64, k in 1.0..30.0f64) {
+        let patch = x.max(y).max(z) / k;
+        let m = room_mesh([x, y, z], patch);
+        m.validate().unwrap();
+        let want = 2.0 * (x * y + y * z + z * x);
+        prop_assert!((m.total_area_m2() - want).abs() <= 1e-12 * want);
+        for i in 0..m.patches.len() {
+            let c = m.corners(i);
+            for j in 0..4 {
+                prop_assert!((c[(j + 1) % 4] - c[j]).length() <= patch * (1.0 + 1e-12));
+            }
+        }
+    }
+
+    /// A table and a chair at any rotation and position keep their area and hidden-face
+    /// count; their patches all lie on the side of their normal away from the box centre
+    /// of their own block (outward), checked via validate and the area.
+    #[test]
+    fn prop_furniture_area_is_rotation_invariant(rz in -360.0..360.0f64, px in 1.0..3.0f64, py in 1.0..4.0f64) {
+        let s = parse(&format!(
+            "[room]\nsize = [4, 5, 3]\n[[object]]\nbuiltin = \"table\"\nposition = [{px}, {py}, 0]\nrotation_deg = [0, 0, {rz}]\n[[object]]\nbuiltin = \"chair\"\nposition = [{py}, {px}, 0]\nrotation_deg = [0, 0, {}]\n",
+            -rz
+        ))
+        .unwrap();
+        let (m, report) = mesh::build_with_report(&s).unwrap();
+        m.validate().unwrap();
+        prop_assert_eq!(report.hidden_faces, 17);
+        let table = 2.0 * (1.2 * 0.8 + 1.2 * 0.03 + 0.8 * 0.03) + 16.0 * 0.05 * 0.72;
+        prop_assert!(close(m.object_area_m2("table"), table, 1e-12));
+    }
+
+    /// Garbage OBJ text never panics: it loads or fails with an error naming the file.
+    #[test]
+    fn prop_obj_garbage_does_not_panic(lines in proptest::collection::vec(
+        prop_oneof![
+            Just("v 0 0 0".to_string()),
+            Just("v 1 0 0".to_string()),
+            Just("v 0 1 1e3".to_string()),
+            Just("vn 0 0 1".to_string()),
+            Just("vt 0.5 0.5".to_string()),
+            Just("o part".to_string()),
+            Just("g".to_string()),
+            Just("usemtl none".to_string()),
+            Just("mtllib missing.mtl".to_string()),
+            "f( -?[0-9]{1,2}(/[0-9]?(/[0-9])?)?){0,5}",
+            "[a-z]{1,3} [0-9. -]{0,8}",
+        ],
+        0..12,
+    )) {
+        let d = test_dir("scene-obj-garbage");
+        write(&d, "g.obj", &lines.join("\n"));
+        match Scene::from_str("[[object]]\nobj = \"g.obj\"\n[mesh]\npatch_size = 10\n", &d) {
+            Ok(s) => {
+                if let Ok(m) = mesh::build(&s) {
+                    m.validate().unwrap();
+                }
+            }
+            Err(e) => prop_assert!(e.to_string().contains("g.obj"), "{}", e),
+        }
+    }
 }

@@ -339,23 +339,36 @@ fn object_surfaces(o: &Object, id: u32, out: &mut Vec<Surface>, report: &mut Mes
                     .reflectance
                     .or_else(|| f.material.and_then(|i| m.materials[i as usize].kd))
                     .unwrap_or(DEFAULT_OBJECT_REFLECTANCE);
+                let pts: Vec<DVec3> = f
+                    .corners
+                    .iter()
+                    .map(|&v| o.placement.apply(m.vertices[v as usize]))
+                    .collect();
+                let label = format!(
+                    "{}: object '{}' face {}",
+                    m.path.display(),
+                    m.groups[f.group as usize],
+                    f.index_in_group + 1
+                );
+                let back: Vec<DVec3> = pts.iter().rev().copied().collect();
                 out.push(Surface {
-                    pts: f
-                        .corners
-                        .iter()
-                        .map(|&v| o.placement.apply(m.vertices[v as usize]))
-                        .collect(),
+                    pts,
                     refl,
                     object: id,
-                    label: format!(
-                        "{}: object '{}' face {}",
-                        m.path.display(),
-                        m.groups[f.group as usize],
-                        f.index_in_group + 1
-                    ),
+                    label: label.clone(),
                     from_obj: true,
                     room: false,
                 });
+                if o.two_sided {
+                    out.push(Surface {
+                        pts: back,
+                        refl,
+                        object: id,
+                        label: format!("{label} (back)"),
+                        from_obj: true,
+                        room: false,
+                    });
+                }
             }
             return;
         }

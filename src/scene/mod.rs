@@ -198,6 +198,9 @@ pub struct Object {
     /// Reflectance override (r, g, b); `None` means the built-in default 0.5 or, for OBJ,
     /// the material's Kd (0.5 where a face has no material).
     pub reflectance: Option<[f64; 3]>,
+    /// OBJ only: mesh every face from both sides (for thin, open geometry such as a single
+    /// quad standing for a panel). Off: only the front (counter-clockwise) side is a surface.
+    pub two_sided: bool,
 }
 
 /// The reflectance of built-in furniture and of OBJ faces without a material.

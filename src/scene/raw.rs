@@ -67,6 +67,7 @@ pub struct RawObject {
     pub rotation_deg: Option<Spanned<[f64; 3]>>,
     pub scale: Option<Spanned<Triple>>,
     pub reflectance: Option<Spanned<Rgb>>,
+    pub two_sided: Option<Spanned<bool>>,
     // table
     pub top_size: Option<Spanned<Pair>>,
     pub top_thickness: Option<Spanned<f64>>,

@@ -437,14 +437,7 @@ fn object(
                 return Err(cx.err(l.span(), "key 'leg_size' does not apply to an OBJ object"));
             }
             let path = base.join(p.get_ref());
-            let model = super::obj::load(&path, refl.is_none(), warnings, files).map_err(|e| {
-                // The scene file's position of `obj = ...` leads to the file at fault.
-                let mut e = e;
-                if e.file.as_os_str().is_empty() {
-                    e = cx.err(p.span(), e.message);
-                }
-                e
-            })?;
+            let model = super::obj::load(&path, refl.is_none(), warnings, files)?;
             let stem = path
                 .file_stem()
                 .map(|s| s.to_string_lossy().into_owned())
@@ -452,6 +445,16 @@ fn object(
                 .unwrap_or_else(|| "obj".into());
             (Shape::Obj(model), stem)
         }
+    };
+    let two_sided = match &o.two_sided {
+        Some(t) if !matches!(shape, Shape::Obj(_)) => {
+            return Err(cx.err(
+                t.span(),
+                "key 'two_sided' applies to OBJ objects only (built-ins are closed boxes)",
+            ));
+        }
+        Some(t) => *t.get_ref(),
+        None => false,
     };
     let name = match &o.name {
         Some(n) => n.get_ref().clone(),
@@ -462,6 +465,7 @@ fn object(
         shape,
         placement,
         reflectance: refl,
+        two_sided,
     })
 }
 
