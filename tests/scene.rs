@@ -690,6 +690,22 @@ fn table_chair_room_figures() {
         report.hidden_faces,
         report.hidden_area_m2
     );
+    // Patch counts and build times at finer patch sizes (for the solve benchmarks).
+    let text = std::fs::read_to_string(scenes().join("table-chair.toml")).unwrap();
+    for ps in [0.2, 0.1, 0.05] {
+        let s = parse(&text.replace("patch_size = 0.25", &format!("patch_size = {ps}"))).unwrap();
+        let t = std::time::Instant::now();
+        let m = mesh::build(&s).unwrap();
+        let dt = t.elapsed().as_secs_f64();
+        m.validate().unwrap();
+        assert!(close(m.total_area_m2(), room + table + chair, 1e-12));
+        println!(
+            "table-chair at patch_size {ps}: {} patches, {} vertices, built in {:.1} ms",
+            m.patches.len(),
+            m.vertices.len(),
+            dt * 1e3
+        );
+    }
 }
 
 #[test]

@@ -18,6 +18,8 @@
 
 mod error;
 mod obj;
+mod objects;
+mod planes;
 mod raw;
 mod validate;
 
