@@ -978,3 +978,52 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn obj_neighbours_share_vertices() {
+    let d = test_dir("scene-obj-weld");
+    // A unit square as two triangles: N = ceil(sqrt 2 / 0.5) = 3 rows each, 9 + 9 patches;
+    // 10 + 10 vertices, of which the 4 on the diagonal are shared.
+    write(
+        &d,
+        "tris.obj",
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n",
+    );
+    let s = Scene::from_str(
+        "[[object]]\nobj = \"tris.obj\"\n[mesh]\npatch_size = 0.5\n",
+        &d,
+    )
+    .unwrap();
+    let m = mesh::build(&s).unwrap();
+    m.validate().unwrap();
+    assert_eq!(m.patches.len(), 18);
+    assert_eq!(m.vertices.len(), 16);
+    // Two coplanar unit quads sharing an edge: 2x2 each, 9 + 9 vertices, 3 shared.
+    write(
+        &d,
+        "quads.obj",
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nf 1 2 3 4\nf 2 5 6 3\n",
+    );
+    let s = Scene::from_str(
+        "[[object]]\nobj = \"quads.obj\"\n[mesh]\npatch_size = 0.5\n",
+        &d,
+    )
+    .unwrap();
+    let m = mesh::build(&s).unwrap();
+    m.validate().unwrap();
+    assert_eq!(m.patches.len(), 8);
+    assert_eq!(m.vertices.len(), 15);
+    // The same two quads folded 90 degrees (a crease): not shared.
+    write(
+        &d,
+        "fold.obj",
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 1 0 1\nv 1 1 1\nf 1 2 3 4\nf 2 5 6 3\n",
+    );
+    let s = Scene::from_str(
+        "[[object]]\nobj = \"fold.obj\"\n[mesh]\npatch_size = 0.5\n",
+        &d,
+    )
+    .unwrap();
+    let m = mesh::build(&s).unwrap();
+    assert_eq!(m.vertices.len(), 18);
+}

@@ -136,9 +136,13 @@ pub fn build_with_report(scene: &Scene) -> Result<(Mesh, MeshReport), MeshError>
         }
     }
 
+    let mut obj_objects = Vec::new();
     for o in &scene.objects {
         objects.push(o.name.clone());
         let id = objects.len() as u32 - 1;
+        if matches!(o.shape, Shape::Obj(_)) {
+            obj_objects.push(id);
+        }
         object_surfaces(o, id, &mut surfaces, &mut report);
     }
 
@@ -234,6 +238,8 @@ pub fn build_with_report(scene: &Scene) -> Result<(Mesh, MeshReport), MeshError>
         cut(&mut cutter, s, n, extent, &mut report)?;
     }
 
+    weld(&mut mesh, &obj_objects);
+
     if mesh.patches.is_empty() {
         return Err(MeshError {
             message: "the scene has no surface with area to mesh".into(),
@@ -287,7 +293,7 @@ fn cut(
     match p.len() {
         3 => {
             report.surfaces += 1;
-            c.triangle([p[0], p[1], p[2]], n, s.refl, s.object)?;
+            c.triangle([p[0], p[1], p[2]], n, s.refl, s.object, 1)?;
         }
         4 if polygon::non_planarity(p, n) <= NON_PLANAR_REL && polygon::is_convex(p, n) => {
             report.surfaces += 1;
@@ -310,6 +316,11 @@ fn cut(
                 }
                 polygon::ear_clip(p, n)
             };
+            let rows = tris
+                .iter()
+                .map(|t| c.rows(&[p[t[0]], p[t[1]], p[t[2]]]))
+                .max()
+                .unwrap_or(1);
             for t in tris {
                 let pts = [p[t[0]], p[t[1]], p[t[2]]];
                 let (area, tn) = polygon::area_normal(&pts);
@@ -321,7 +332,7 @@ fn cut(
                     continue;
                 }
                 report.surfaces += 1;
-                c.triangle(pts, tn, s.refl, s.object)?;
+                c.triangle(pts, tn, s.refl, s.object, rows)?;
             }
         }
     }
@@ -391,6 +402,52 @@ fn object_surfaces(o: &Object, id: u32, out: &mut Vec<Surface>, report: &mut Mes
                 from_obj: false,
                 room: false,
             });
+        }
+    }
+}
+
+/// Share vertices between the patches of OBJ objects where they meet: the triangles of one
+/// split polygon, and neighbouring coplanar faces. Corners are merged when they belong to
+/// the same object, have bit-identical positions (edge points are computed the same way
+/// from either side, see `polygon::edge_point`) and their patches' normals agree to 1e-9.
+/// Unused vertices are then dropped; the rest keep their order.
+fn weld(mesh: &mut Mesh, obj_objects: &[u32]) {
+    if obj_objects.is_empty() {
+        return;
+    }
+    let q = |x: f64| (x * 1e9).round() as i64;
+    let mut first: BTreeMap<(u32, [u64; 3], [i64; 3]), u32> = BTreeMap::new();
+    let mut remap: Vec<u32> = (0..mesh.vertices.len() as u32).collect();
+    for p in &mesh.patches {
+        if !obj_objects.contains(&p.object) {
+            continue;
+        }
+        let nk = [q(p.normal.x), q(p.normal.y), q(p.normal.z)];
+        for &c in &p.corners {
+            let v = mesh.vertices[c as usize];
+            let key = (p.object, [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()], nk);
+            remap[c as usize] = *first.entry(key).or_insert(c);
+        }
+    }
+    let mut used = vec![false; mesh.vertices.len()];
+    for p in &mut mesh.patches {
+        for c in &mut p.corners {
+            *c = remap[*c as usize];
+            used[*c as usize] = true;
+        }
+    }
+    let mut new_index = vec![u32::MAX; mesh.vertices.len()];
+    let mut kept = Vec::with_capacity(mesh.vertices.len());
+    for (i, v) in mesh.vertices.iter().enumerate() {
+        if used[i] {
+            new_index[i] = kept.len() as u32;
+            kept.push(*v);
+        }
+    }
+    mesh.vertices = kept;
+    for p in &mut mesh.patches {
+        for c in &mut p.corners {
+            *c = new_index[*c as usize];
         }
     }
 }

@@ -7,7 +7,9 @@
 //! `N x N` grid of similar triangles (N = 2^k is k rounds of midpoint splitting), with no
 //! edge longer than `[mesh] patch_size`; the vertices of one surface are shared between its
 //! patches, so a renderer can interpolate vertex radiosity (Gouraud). Vertices are not
-//! shared across surfaces (radiosity is discontinuous at a room's corners).
+//! shared across surfaces (radiosity is discontinuous at a room's corners), except within
+//! an OBJ object between faces that meet in one plane (and the triangles of one split
+//! polygon), where corners at bit-identical positions are welded.
 //!
 //! [`refine`] splits patches where the direct illuminance changes fast; [`dump`] writes
 //! `mesh.obj` and `mesh.json`.

@@ -49,6 +49,24 @@ pub fn cells(x: f64) -> usize {
     }
 }
 
+/// Point `i` of `n` steps from `a` to `b`, computed from whichever end sorts first by its
+/// bits, so the two polygons sharing an edge get bit-identical points on it (and the ends
+/// come out exactly `a` and `b`).
+pub fn edge_point(a: DVec3, b: DVec3, i: usize, n: usize) -> DVec3 {
+    if i == 0 {
+        return a;
+    }
+    if i == n {
+        return b;
+    }
+    let key = |v: DVec3| [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()];
+    if key(a) <= key(b) {
+        a + (b - a) * (i as f64 / n as f64)
+    } else {
+        b + (a - b) * ((n - i) as f64 / n as f64)
+    }
+}
+
 /// Where patches go, and the rules for cutting them.
 pub struct Cutter<'a> {
     pub mesh: &'a mut Mesh,
@@ -96,14 +114,14 @@ impl Cutter<'_> {
             let t = j as f64 / nv as f64;
             for i in 0..=nu {
                 let s = i as f64 / nu as f64;
-                let p = if (i, j) == (0, 0) {
-                    c[0]
-                } else if (i, j) == (nu, 0) {
-                    c[1]
-                } else if (i, j) == (nu, nv) {
-                    c[2]
-                } else if (i, j) == (0, nv) {
-                    c[3]
+                let p = if j == 0 {
+                    edge_point(c[0], c[1], i, nu)
+                } else if j == nv {
+                    edge_point(c[3], c[2], i, nu)
+                } else if i == 0 {
+                    edge_point(c[0], c[3], j, nv)
+                } else if i == nu {
+                    edge_point(c[1], c[2], j, nv)
                 } else {
                     c[0] * ((1.0 - s) * (1.0 - t))
                         + c[1] * (s * (1.0 - t))
@@ -125,19 +143,17 @@ impl Cutter<'_> {
 
     /// A triangle (counter-clockwise seen from the front, normal `n`) as an `N x N` grid of
     /// similar triangles, N the smallest count that brings the longest edge within the patch
-    /// size.
+    /// size, or `min_rows` if larger (the triangles of one polygon share one N, so the points
+    /// on their common edges coincide).
     pub fn triangle(
         &mut self,
         t: [DVec3; 3],
         n: DVec3,
         refl: [f64; 3],
         obj: u32,
+        min_rows: usize,
     ) -> Result<usize, MeshError> {
-        let longest = (t[1] - t[0])
-            .length()
-            .max((t[2] - t[1]).length())
-            .max((t[0] - t[2]).length());
-        let k = cells(longest / self.patch_size_m);
+        let k = self.rows(&t).max(min_rows);
         self.check_budget(k.saturating_mul(k))?;
         let base = self.mesh.vertices.len() as u32;
         // Vertex (i, j) = ((k - i - j) a + i b + j c) / k, rows j = 0..=k of k + 1 - j points.
@@ -145,12 +161,12 @@ impl Cutter<'_> {
         for j in 0..=k {
             row_start.push(self.mesh.vertices.len() as u32 - base);
             for i in 0..=(k - j) {
-                let p = if j == 0 && i == 0 {
-                    t[0]
-                } else if j == 0 && i == k {
-                    t[1]
-                } else if j == k {
-                    t[2]
+                let p = if j == 0 {
+                    edge_point(t[0], t[1], i, k)
+                } else if i == 0 {
+                    edge_point(t[0], t[2], j, k)
+                } else if i + j == k {
+                    edge_point(t[1], t[2], j, k)
                 } else {
                     let w0 = (k - i - j) as f64 / k as f64;
                     let w1 = i as f64 / k as f64;
@@ -175,6 +191,15 @@ impl Cutter<'_> {
             }
         }
         Ok(k * k)
+    }
+
+    /// Rows a triangle needs so that no edge exceeds the patch size.
+    pub fn rows(&self, t: &[DVec3; 3]) -> usize {
+        let longest = (t[1] - t[0])
+            .length()
+            .max((t[2] - t[1]).length())
+            .max((t[0] - t[2]).length());
+        cells(longest / self.patch_size_m)
     }
 
     /// Append a patch, area and centroid from its corners; the normal is the surface's.
