@@ -1027,3 +1027,27 @@ fn obj_neighbours_share_vertices() {
     let m = mesh::build(&s).unwrap();
     assert_eq!(m.vertices.len(), 18);
 }
+
+#[test]
+fn faces_on_the_floor_facing_up_are_lifted() {
+    let d = test_dir("scene-rug");
+    write(
+        &d,
+        "rug.obj",
+        "v 1 1 0\nv 2 1 0\nv 2 2 0\nv 1 2 0\nf 1 2 3 4\n",
+    );
+    let s = Scene::from_str(
+        "[room]\nsize = [4, 5, 3]\n[[object]]\nobj = \"rug.obj\"\n",
+        &d,
+    )
+    .unwrap();
+    let (m, report) = mesh::build_with_report(&s).unwrap();
+    m.validate().unwrap();
+    assert_eq!(report.lifted_faces, 1);
+    let id = m.objects.iter().position(|o| o == "rug").unwrap() as u32;
+    for p in m.patches.iter().filter(|p| p.object == id) {
+        assert_eq!(p.normal, DVec3::Z);
+        assert!((p.centroid.z - 5e-6).abs() < 1e-18, "{}", p.centroid.z);
+    }
+    assert!(close(m.object_area_m2("rug"), 1.0, 1e-14));
+}

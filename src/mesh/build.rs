@@ -71,6 +71,9 @@ pub struct MeshReport {
     /// Pairs of OBJ faces on the same corners facing opposite ways (a zero-thickness panel);
     /// both kept, each lit from its side.
     pub back_to_back: usize,
+    /// OBJ faces lying on a room surface and facing into the room, moved off it by 1e-6 of
+    /// the room's size (so they shade the room surface rather than coincide with it).
+    pub lifted_faces: usize,
     /// Quads split into two triangles because they are not planar.
     pub non_planar_split: usize,
     /// Patches whose aspect ratio exceeds [`SLIVER_ASPECT`].
@@ -161,10 +164,14 @@ pub fn build_with_report(scene: &Scene) -> Result<(Mesh, MeshReport), MeshError>
         0.0
     };
 
-    // Faces lying on a room surface and facing out of the room are hidden behind it.
+    // Faces lying on a room surface and facing out of the room are hidden behind it. Faces
+    // lying on one and facing into the room (a rug modelled as one quad on the floor) are
+    // lifted off it by a micrometre per metre of room, so that they, not the room surface
+    // under them, receive the light: shadow rays then find the room surface covered.
     if let Some(room) = &scene.room {
         let tol = 1e-9 * room.size_m.max_element();
-        surfaces.retain(|s| {
+        let lift = 1e-6 * room.size_m.max_element();
+        surfaces.retain_mut(|s| {
             let (area, n) = polygon::area_normal(&s.pts);
             if area == 0.0 || s.room {
                 return true;
@@ -178,8 +185,12 @@ pub fn build_with_report(scene: &Scene) -> Result<(Mesh, MeshReport), MeshError>
                         return false;
                     }
                     if on && n[k] * inward > 1.0 - 1e-9 {
+                        for p in &mut s.pts {
+                            p[k] = value + inward * lift;
+                        }
+                        report.lifted_faces += 1;
                         report.warnings.push(format!(
-                            "warning: {} lies on a room surface facing into the room; the room surface under it is still meshed",
+                            "warning: {} lies on a room surface facing into the room; lifted {lift} m off it",
                             s.label
                         ));
                     }
