@@ -291,3 +291,54 @@ pub fn ear_clip(p: &[DVec3], n: DVec3) -> Vec<[usize; 3]> {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ear_clip_covers_a_star_exactly() {
+        // A 10-pointed star (concave), tilted out of the xy plane.
+        let r = crate::scene::rotation_from_deg(DVec3::new(20.0, -35.0, 10.0));
+        let p: Vec<DVec3> = (0..20)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::PI / 10.0;
+                let rad = if i % 2 == 0 { 1.0 } else { 0.4 };
+                r * DVec3::new(rad * a.cos(), rad * a.sin(), 0.0)
+            })
+            .collect();
+        let (area, n) = area_normal(&p);
+        let tris = ear_clip(&p, n);
+        assert_eq!(tris.len(), 18);
+        let mut sum = 0.0;
+        for t in tris {
+            let (a, tn) = area_normal(&[p[t[0]], p[t[1]], p[t[2]]]);
+            assert!(tn.dot(n) > 1.0 - 1e-12, "a triangle is flipped");
+            sum += a;
+        }
+        assert!((sum - area).abs() < 1e-13 * area, "{sum} vs {area}");
+    }
+
+    #[test]
+    fn edge_points_agree_from_both_ends() {
+        let a = DVec3::new(0.1, -3.7, 2.2);
+        let b = DVec3::new(5.3, 0.9, -1.4);
+        for n in 1..12 {
+            for i in 0..=n {
+                assert_eq!(edge_point(a, b, i, n), edge_point(b, a, n - i, n));
+            }
+        }
+        assert_eq!(edge_point(a, b, 0, 7), a);
+        assert_eq!(edge_point(a, b, 7, 7), b);
+    }
+
+    #[test]
+    fn cell_counts_ignore_rounding_noise() {
+        assert_eq!(cells(4.0 / 0.25), 16);
+        assert_eq!(cells(0.8 / 0.2), 4);
+        assert_eq!(cells(4000.0 / 250.0), 16);
+        assert_eq!(cells(16.000001), 17);
+        assert_eq!(cells(0.0), 1);
+        assert_eq!(cells(f64::NAN), 1);
+    }
+}
