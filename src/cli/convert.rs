@@ -1,20 +1,115 @@
-//! `candela convert`. (Being built.)
+//! `candela convert IN -o OUT [--to ies|ldt|json] [--ies-version 2002|2019] [--depfile FILE]`.
+//!
+//! Reads any input the loader knows, builds the distribution, and writes it as IES
+//! (LM-63-2002 by default, or 2019), EULUMDAT, or the JSON dump
+//! ([`crate::photometry::dump`]). The output format is `--to`, else the output's extension;
+//! `-o -` writes to stdout and then needs `--to`. What the target cannot hold is reported
+//! as warnings naming it. The output (and the depfile) are written atomically, and only
+//! once everything has succeeded.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
 
-use super::{CliError, Ctx};
+use candela_formats::{ies, ldt};
+
+use super::load::{format_warning, load};
+use super::{CliError, Ctx, depfile};
+use crate::photometry::{dump, to_ies, to_ldt};
+use crate::util::write_atomic;
+
+/// Output formats.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Target {
+    /// IES LM-63.
+    Ies,
+    /// EULUMDAT.
+    Ldt,
+    /// The candela JSON dump.
+    Json,
+    // PLUG-IN POINT: `Csv` (goniophotometer log) joins here with the gonio writer.
+}
 
 /// Arguments of `candela convert`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Inputs.
-    pub inputs: Vec<std::path::PathBuf>,
+    /// Input file (`-` for stdin).
+    pub input: PathBuf,
+    /// Output file (`-` for stdout).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Output format (default: from the output's extension).
+    #[arg(long, value_enum)]
+    pub to: Option<Target>,
+    /// IES edition to write.
+    #[arg(long, default_value = "2002", value_parser = ["2002", "2019"])]
+    pub ies_version: String,
+    /// Write a make depfile listing every file read.
+    #[arg(long)]
+    pub depfile: Option<PathBuf>,
+}
+
+fn target_of(args: &Args) -> Result<Target, CliError> {
+    if let Some(t) = args.to {
+        return Ok(t);
+    }
+    let ext = args
+        .output
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase());
+    match ext.as_deref() {
+        Some("ies") => Ok(Target::Ies),
+        Some("ldt") => Ok(Target::Ldt),
+        Some("json") => Ok(Target::Json),
+        _ => Err(CliError::usage(format!(
+            "cannot tell the output format from '{}': give --to ies|ldt|json",
+            args.output.display()
+        ))),
+    }
 }
 
 /// Run `candela convert`.
 pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
-    let _ = (args, ctx);
-    Err(CliError::failed(
-        "error: `candela convert` is not built yet",
-    ))
+    let target = target_of(args)?;
+    let loaded = load(&args.input)?;
+    let d = &loaded.distribution;
+    let mut warnings = loaded.warnings.clone();
+    let text = match target {
+        Target::Json => dump::to_json(d),
+        Target::Ies => {
+            let v = if args.ies_version == "2019" {
+                ies::WriteVersion::Lm63_2019
+            } else {
+                ies::WriteVersion::Lm63_2002
+            };
+            let (rec, w) = to_ies(d, v);
+            warnings.extend(w);
+            ies::write(&rec, v)
+        }
+        Target::Ldt => {
+            let (rec, w) = to_ldt(d);
+            warnings.extend(w);
+            ldt::write(&rec)
+        }
+    };
+    if text.is_empty() {
+        return Err(CliError::failed(format!(
+            "{}: error: the {target:?} writer produced nothing",
+            args.output.display()
+        )));
+    }
+    for w in &warnings {
+        ctx.warn(&format_warning(&loaded.display, w));
+    }
+    write_atomic(&args.output, text.as_bytes()).map_err(|e| CliError::io(&args.output, &e))?;
+    if let Some(dep) = &args.depfile {
+        let s = depfile::render(std::slice::from_ref(&args.output), &loaded.files_read);
+        if let Err(e) = write_atomic(dep, s.as_bytes()) {
+            if args.output.as_os_str() != "-" {
+                let _ = std::fs::remove_file(&args.output);
+            }
+            return Err(CliError::io(dep, &e));
+        }
+    }
+    Ok(ExitCode::SUCCESS)
 }

@@ -15,6 +15,7 @@ pub mod depfile;
 pub mod error;
 pub mod fit;
 pub mod info;
+pub mod load;
 pub mod plot;
 pub mod render;
 pub mod solve;

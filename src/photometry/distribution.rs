@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{IntensityModel, LuminaireInfo};
+use super::{IntensityModel, LuminaireInfo, SourceDetails};
 
 /// The symmetry that completes the stored C-planes to the full circle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -134,6 +134,9 @@ pub struct Distribution {
     intensity_cd: Vec<f64>,
     symmetry: Symmetry,
     info: LuminaireInfo,
+    /// What the source file said beyond the intensities (type, tilt, header values).
+    #[serde(default)]
+    details: SourceDetails,
 }
 
 fn strictly_increasing(v: &[f64]) -> Option<usize> {
@@ -209,7 +212,33 @@ impl Distribution {
             intensity_cd,
             symmetry,
             info,
+            details: SourceDetails::default(),
         })
+    }
+
+    /// The same distribution with source details attached.
+    pub fn with_details(mut self, details: SourceDetails) -> Self {
+        self.details = details;
+        self
+    }
+
+    /// What the source file said beyond the intensities.
+    pub fn details(&self) -> &SourceDetails {
+        &self.details
+    }
+
+    /// Check the invariants again, for a value that did not come through [`Distribution::new`]
+    /// (one deserialised from a JSON dump).
+    pub fn revalidate(self) -> Result<Self, DistributionError> {
+        let details = self.details;
+        Distribution::new(
+            self.c_deg,
+            self.gamma_deg,
+            self.intensity_cd,
+            self.symmetry,
+            self.info,
+        )
+        .map(|d| d.with_details(details))
     }
 
     /// Stored C-planes, degrees.

@@ -1,0 +1,192 @@
+//! The luminous opening, decoded from IES signed dimensions or LDT millimetres.
+
+use candela_formats::ies::IesVersion;
+
+use super::LuminousShape;
+
+/// Metres per foot.
+pub const FOOT_M: f64 = 0.3048;
+
+/// Decode IES record A 8-10 (width along C90, length along C0, height; signed, already in
+/// metres). The sign code differs by edition (formats.md 1.8): LM-63-2002/2019 mark round
+/// shapes with negative width *and* length; 1986/1991/1995 mark a round opening with a
+/// negative width and a zero length, the diameter being |width|.
+pub fn ies_shape(version: IesVersion, width: f64, length: f64, height: f64) -> LuminousShape {
+    let old = matches!(
+        version,
+        IesVersion::Lm63_1986 | IesVersion::Lm63_1991 | IesVersion::Lm63_1995
+    );
+    let (w, l, h) = (width.abs(), length.abs(), height.abs());
+    let sign = |x: f64| {
+        if x > 0.0 {
+            1
+        } else if x < 0.0 {
+            -1
+        } else {
+            0
+        }
+    };
+    if old && width < 0.0 && length == 0.0 {
+        // 1995 round encoding: diameter = |width|.
+        return match sign(height) {
+            0 => LuminousShape::Ellipse {
+                length_m: w,
+                width_m: w,
+            },
+            1 => LuminousShape::VerticalCylinder {
+                length_m: w,
+                width_m: w,
+                height_m: h,
+            },
+            _ => LuminousShape::Ellipsoid {
+                length_m: w,
+                width_m: w,
+                height_m: h,
+            },
+        };
+    }
+    let other = |description: &str| LuminousShape::Other {
+        length_m: l,
+        width_m: w,
+        height_m: h,
+        description: description.to_string(),
+    };
+    match (sign(width), sign(length), sign(height)) {
+        (0, 0, 0) => LuminousShape::Point,
+        (1, 1, 0) => LuminousShape::Rectangle {
+            length_m: l,
+            width_m: w,
+        },
+        (1, 1, 1) => LuminousShape::Box {
+            length_m: l,
+            width_m: w,
+            height_m: h,
+        },
+        (-1, -1, 0) => LuminousShape::Ellipse {
+            length_m: l,
+            width_m: w,
+        },
+        (-1, -1, 1) => LuminousShape::VerticalCylinder {
+            length_m: l,
+            width_m: w,
+            height_m: h,
+        },
+        (-1, -1, -1) => LuminousShape::Ellipsoid {
+            length_m: l,
+            width_m: w,
+            height_m: h,
+        },
+        (-1, 1, -1) => other("horizontal cylinder along the photometric horizontal (C90)"),
+        (1, -1, -1) => {
+            other("horizontal cylinder along C0 (perpendicular to the photometric horizontal)")
+        }
+        (-1, 0, -1) => other("vertical disk facing the photometric horizontal"),
+        _ => other("unrecognised sign combination of width, length and height"),
+    }
+}
+
+/// The signed IES (width, length, height) in metres that LM-63-2002/2019 use for a shape.
+/// Returns `None` for shapes the sign code cannot express exactly.
+pub fn ies_signed_2002(shape: &LuminousShape) -> (f64, f64, f64, bool) {
+    match shape {
+        LuminousShape::Point => (0.0, 0.0, 0.0, true),
+        LuminousShape::Rectangle { length_m, width_m } => (*width_m, *length_m, 0.0, true),
+        LuminousShape::Box {
+            length_m,
+            width_m,
+            height_m,
+        } => (*width_m, *length_m, *height_m, true),
+        LuminousShape::Ellipse { length_m, width_m } => (-width_m, -length_m, 0.0, true),
+        LuminousShape::VerticalCylinder {
+            length_m,
+            width_m,
+            height_m,
+        } => (-width_m, -length_m, *height_m, true),
+        LuminousShape::Ellipsoid {
+            length_m,
+            width_m,
+            height_m,
+        } => (-width_m, -length_m, -height_m, true),
+        LuminousShape::Other {
+            length_m,
+            width_m,
+            height_m,
+            description,
+        } => {
+            if description.starts_with("horizontal cylinder along the photometric") {
+                (-width_m, *length_m, -height_m, true)
+            } else if description.starts_with("horizontal cylinder along C0") {
+                (*width_m, -length_m, -height_m, true)
+            } else if description.starts_with("vertical disk") {
+                (-width_m, 0.0, -height_m, true)
+            } else {
+                (*width_m, *length_m, *height_m, false)
+            }
+        }
+    }
+}
+
+/// Decode LDT luminous-area fields (mm): length along C0, width along C90 (0 = circular,
+/// the length being the diameter), and the largest of the four luminous heights.
+pub fn ldt_shape(length_mm: f64, width_mm: f64, heights_mm: &[f64; 4]) -> LuminousShape {
+    let l = length_mm.abs() / 1000.0;
+    let w = width_mm.abs() / 1000.0;
+    let h = heights_mm.iter().fold(0.0f64, |a, b| a.max(b.abs())) / 1000.0;
+    if l == 0.0 && w == 0.0 {
+        return if h > 0.0 {
+            LuminousShape::Box {
+                length_m: 0.0,
+                width_m: 0.0,
+                height_m: h,
+            }
+        } else {
+            LuminousShape::Point
+        };
+    }
+    if w == 0.0 {
+        return if h > 0.0 {
+            LuminousShape::VerticalCylinder {
+                length_m: l,
+                width_m: l,
+                height_m: h,
+            }
+        } else {
+            LuminousShape::Ellipse {
+                length_m: l,
+                width_m: l,
+            }
+        };
+    }
+    if h > 0.0 {
+        LuminousShape::Box {
+            length_m: l,
+            width_m: w,
+            height_m: h,
+        }
+    } else {
+        LuminousShape::Rectangle {
+            length_m: l,
+            width_m: w,
+        }
+    }
+}
+
+/// LDT luminous (length, width) in mm for a shape: circular shapes write width 0.
+pub fn ldt_luminous_mm(shape: &LuminousShape) -> (f64, f64, f64, bool) {
+    let (l, w, h) = shape.extent_m();
+    let round = matches!(
+        shape,
+        LuminousShape::Ellipse { .. } | LuminousShape::VerticalCylinder { .. }
+    ) && l == w;
+    let exact = match shape {
+        LuminousShape::Point | LuminousShape::Rectangle { .. } | LuminousShape::Box { .. } => true,
+        LuminousShape::Ellipse { .. } | LuminousShape::VerticalCylinder { .. } => l == w,
+        _ => false,
+    };
+    let mm = |x: f64| x * 1000.0;
+    if round {
+        (mm(l), 0.0, mm(h), exact)
+    } else {
+        (mm(l), mm(w), mm(h), exact)
+    }
+}
