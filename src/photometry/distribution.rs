@@ -34,7 +34,10 @@ impl Symmetry {
 
     /// Map any C (degrees) to the equivalent C inside the stored range.
     pub fn fold_c_deg(self, c_deg: f64) -> f64 {
-        let c = c_deg.rem_euclid(360.0);
+        // `+ 0.0` turns -0 into +0 (binary searches use total order); rem_euclid of a tiny
+        // negative number rounds to 360 itself.
+        let c = c_deg.rem_euclid(360.0) + 0.0;
+        let c = if c >= 360.0 { 0.0 } else { c };
         match self {
             Symmetry::None => c,
             Symmetry::Rotational => 0.0,
@@ -277,6 +280,10 @@ impl Distribution {
 
     /// Intensity along stored plane `i` at `gamma_deg`, linear in gamma, 0 outside.
     pub fn plane_intensity_cd(&self, i: usize, gamma_deg: f64) -> f64 {
+        let gamma_deg = gamma_deg + 0.0;
+        if !gamma_deg.is_finite() {
+            return 0.0;
+        }
         let g = &self.gamma_deg;
         let row = self.plane_cd(i);
         let n = g.len();
@@ -350,6 +357,9 @@ impl Distribution {
 
 impl IntensityModel for Distribution {
     fn intensity_cd(&self, c_deg: f64, gamma_deg: f64) -> f64 {
+        if !c_deg.is_finite() || !gamma_deg.is_finite() {
+            return 0.0;
+        }
         let c = self.symmetry.fold_c_deg(c_deg);
         let cs = &self.c_deg;
         let n = cs.len();
@@ -459,5 +469,19 @@ mod tests {
             cs,
             vec![0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 270.0, 315.0, 360.0]
         );
+    }
+
+    #[test]
+    fn negative_zero_and_nan_do_not_panic() {
+        let d = dist(
+            vec![0.0, 90.0, 180.0],
+            vec![0.0, 90.0],
+            vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
+            Symmetry::C0C180,
+        );
+        assert_eq!(d.intensity_cd(-0.0, -0.0), 1.0);
+        assert_eq!(d.intensity_cd(-1e-18, 0.0), 1.0);
+        assert_eq!(d.intensity_cd(f64::NAN, 0.0), 0.0);
+        assert_eq!(d.intensity_cd(0.0, f64::NAN), 0.0);
     }
 }

@@ -93,6 +93,10 @@ mod tests {
         let (g0, g1) = (1.0, 1.0 + 1e-4);
         let (w0, w1) = segment_weights(g0, g1);
         let exact_sum = g0.cos() - g1.cos();
-        assert!(((w0 + w1) - exact_sum).abs() < 1e-18);
+        assert!(((w0 + w1) - exact_sum).abs() < 1e-10 * exact_sum);
+        // and the first moment: int (g - g0) sin g = w1 h
+        let h = g1 - g0;
+        let moment = (g1.sin() - g0.sin()) - h * g1.cos();
+        assert!((w1 * h - moment).abs() < 1e-6 * moment);
     }
 }

@@ -29,5 +29,5 @@ pub fn direction_to_c_gamma(x: f64, y: f64, z: f64) -> (f64, f64) {
     if c >= 360.0 {
         c -= 360.0;
     }
-    (c, gamma)
+    (c + 0.0, gamma + 0.0)
 }

@@ -1,0 +1,205 @@
+//! `candela info`, `validate`, `convert` end to end: exit codes, messages, atomic outputs.
+
+use std::path::Path;
+
+use crate::util::{candela, candela_in, test_dir};
+use candela::photometry::{Distribution, LuminaireInfo, Symmetry, dump};
+
+/// A small asymmetric distribution as a JSON dump.
+fn sample_dump() -> String {
+    let c: Vec<f64> = (0..24).map(|k| k as f64 * 15.0).collect();
+    let g: Vec<f64> = (0..=18).map(|k| k as f64 * 5.0).collect();
+    let v = c
+        .iter()
+        .flat_map(|&cc| {
+            g.iter().map(move |&gg| {
+                let (cr, gr) = (f64::to_radians(cc), f64::to_radians(gg));
+                500.0 * gr.cos() * (1.0 + 0.5 * cr.cos() + 0.25 * cr.sin())
+            })
+        })
+        .collect();
+    let mut info = LuminaireInfo::named("sample");
+    info.lamp_flux_lm = Some(2000.0);
+    let d = Distribution::new(c, g, v, Symmetry::None, info).unwrap();
+    dump::to_json(&d)
+}
+
+fn stderr(o: &std::process::Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn stdout(o: &std::process::Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+#[test]
+fn info_json_one_object_and_an_array_for_several() {
+    let dir = test_dir("cli_info_json");
+    std::fs::write(dir.join("a.json"), sample_dump()).unwrap();
+    let o = candela_in(&dir, &["info", "a.json", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    for key in [
+        "flux_lm",
+        "lamp_flux_lm",
+        "max_intensity_cd",
+        "beam_angle_deg",
+        "field_angle_deg",
+        "symmetry",
+        "format",
+        "version",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert!(v["beam_angle_deg"].get("c0_c180").is_some());
+    assert!(v["field_angle_deg"].get("c90_c270").is_some());
+    // 500 cd cosine (with C terms that integrate to 0): 500 pi lm less the 5 degree chord error
+    let flux = v["flux_lm"].as_f64().unwrap();
+    assert!((flux - 500.0 * std::f64::consts::PI).abs() / (500.0 * std::f64::consts::PI) < 1e-3);
+    let o = candela_in(&dir, &["info", "a.json", "a.json", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v.as_array().map(|a| a.len()), Some(2));
+    // human output says what beam and field mean
+    let o = candela_in(&dir, &["info", "a.json"]);
+    assert!(stdout(&o).contains("50 %"), "{}", stdout(&o));
+}
+
+#[test]
+fn json_convert_round_trip_is_exact_and_stdin_works() {
+    let dir = test_dir("cli_json_round_trip");
+    let text = sample_dump();
+    std::fs::write(dir.join("a.json"), &text).unwrap();
+    let o = candela_in(&dir, &["convert", "a.json", "-o", "b.json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(dir.join("b.json")).unwrap(), text);
+    // stdin -> stdout
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_candela"))
+        .args(["convert", "-", "-o", "-", "--to", "json"])
+        .current_dir(&dir)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    use std::io::Write;
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(text.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success());
+    assert_eq!(String::from_utf8(out.stdout).unwrap(), text);
+}
+
+#[test]
+fn depfile_lists_the_input() {
+    let dir = test_dir("cli_depfile");
+    std::fs::write(dir.join("a.json"), sample_dump()).unwrap();
+    let o = candela_in(
+        &dir,
+        &["convert", "a.json", "-o", "b.json", "--depfile", "b.d"],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let d = std::fs::read_to_string(dir.join("b.d")).unwrap();
+    assert!(d.starts_with("b.json: \\\n  a.json\n"), "{d}");
+}
+
+/// The dump with its first intensity made negative.
+fn negative(good: &str) -> String {
+    let at = good.find("\"intensity_cd\": [").unwrap();
+    let first = at + good[at..].find(|c: char| c.is_ascii_digit()).unwrap();
+    format!("{}-{}", &good[..first], &good[first..])
+}
+
+fn assert_one_error(o: &std::process::Output, prefix: &str) {
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(o));
+    let err = stderr(o);
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), 1, "{err}");
+    assert!(lines[0].starts_with(prefix), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn bad_input_gives_one_located_error_and_no_output() {
+    let dir = test_dir("cli_bad_input");
+    let good = sample_dump();
+    let cases: Vec<(&str, String)> = vec![
+        ("truncated.json", good[..good.len() / 2].to_string()),
+        (
+            "garbage.json",
+            "{\"candela_artifact\": \"photometry\", \"version\": 1, \"distribution\": 7}".into(),
+        ),
+        (
+            "wrong-artifact.json",
+            good.replacen("\"photometry\"", "\"mesh\"", 1),
+        ),
+        ("empty.json", String::new()),
+        ("negative.json", negative(&good)),
+    ];
+    for (name, text) in &cases {
+        std::fs::write(dir.join(name), text).unwrap();
+        let out = format!("{name}.ies");
+        let o = candela_in(&dir, &["convert", name, "-o", &out]);
+        assert_one_error(&o, &format!("{name}:"));
+        assert!(stderr(&o).contains(": error: "), "{}", stderr(&o));
+        assert!(!dir.join(&out).exists(), "{name}: output left behind");
+        let o = candela_in(&dir, &["info", name]);
+        assert_eq!(o.status.code(), Some(1), "{name}");
+    }
+    // serde's place: `file:line:column: error:`
+    let o = candela_in(&dir, &["info", "truncated.json"]);
+    let err = stderr(&o);
+    let parts: Vec<&str> = err.splitn(4, ':').collect();
+    assert!(
+        parts[1].parse::<u32>().is_ok() && parts[2].parse::<u32>().is_ok(),
+        "{err}"
+    );
+    // binary garbage, sniffed (no extension) -> read as LDT -> error, no panic
+    std::fs::write(dir.join("noise"), [0u8, 159, 146, 150, 255, 0, 1, 2]).unwrap();
+    let o = candela_in(&dir, &["info", "noise"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(!stderr(&o).contains("panicked"));
+    // missing file
+    let o = candela_in(&dir, &["info", "nope.ies"]);
+    assert_one_error(&o, "nope.ies: error:");
+}
+
+#[test]
+fn wrong_command_lines_exit_2() {
+    let dir = test_dir("cli_usage");
+    std::fs::write(dir.join("a.json"), sample_dump()).unwrap();
+    for args in [
+        vec!["info"],
+        vec!["convert", "a.json"],
+        vec!["convert", "a.json", "-o", "out.xyz"],
+        vec!["convert", "a.json", "-o", "a.ies", "--ies-version", "1995"],
+        vec!["convert", "a.json", "-o", "-"],
+        vec!["validate", "--frobnicate", "a.json"],
+    ] {
+        let o = candela_in(&dir, &args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+    }
+    assert!(!Path::new(&dir.join("out.xyz")).exists());
+}
+
+#[test]
+fn validate_reports_and_strict_fails_on_warnings() {
+    let dir = test_dir("cli_validate");
+    std::fs::write(dir.join("a.json"), sample_dump()).unwrap();
+    let o = candela_in(&dir, &["validate", "a.json"]);
+    assert!(o.status.success(), "{}", stdout(&o));
+    assert!(stdout(&o).contains("a.json: ok"), "{}", stdout(&o));
+    // a lamp flux below the luminaire flux is a warning
+    let t = sample_dump().replacen("\"lamp_flux_lm\": 2000.0", "\"lamp_flux_lm\": 100.0", 1);
+    std::fs::write(dir.join("b.json"), t).unwrap();
+    let o = candela_in(&dir, &["validate", "b.json"]);
+    assert!(o.status.success());
+    assert!(stdout(&o).contains("b.json: warning:"), "{}", stdout(&o));
+    let o = candela_in(&dir, &["validate", "--strict", "b.json", "--json"]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["ok"], serde_json::Value::Bool(false));
+    let _ = candela(&["--version"]);
+}
