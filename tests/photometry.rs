@@ -641,3 +641,40 @@ fn absolute_ies_to_ldt_uses_integrated_flux_and_negative_count() {
     assert_eq!(back.info().lamp_flux_lm, None);
     assert_same(&d, &back, 1e-12);
 }
+
+#[test]
+fn ldt_length_lies_along_c90_and_maps_to_ies_width() {
+    // luxpy's pair: LDT luminous length 300 mm, width 200 mm <-> IES width 0.300, length 0.200.
+    let f = ldt(1, vec![0.0], vec![0.0, 90.0], vec![vec![100.0, 0.0]]);
+    let (d, _) = from_ldt(&f).unwrap();
+    assert_eq!(
+        d.info().luminous_shape,
+        LuminousShape::Rectangle {
+            length_m: 0.2,
+            width_m: 0.3
+        }
+    );
+    let (rec, _) = to_ies(&d, WriteVersion::Lm63_2002);
+    assert_eq!((rec.width, rec.length, rec.height), (0.3, 0.2, 0.0));
+    let (back, _) = to_ldt(&from_ies(&rec).unwrap().0);
+    assert_eq!(
+        (back.luminous_length_mm, back.luminous_width_mm),
+        (300.0, 200.0)
+    );
+    // circular: width 0, length = diameter
+    let mut f = f;
+    f.luminous_width_mm = 0.0;
+    let (d, _) = from_ldt(&f).unwrap();
+    assert_eq!(
+        d.info().luminous_shape,
+        LuminousShape::Ellipse {
+            length_m: 0.3,
+            width_m: 0.3
+        }
+    );
+    let (back, _) = to_ldt(&d);
+    assert_eq!(
+        (back.luminous_length_mm, back.luminous_width_mm),
+        (300.0, 0.0)
+    );
+}

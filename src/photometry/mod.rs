@@ -12,12 +12,20 @@
 //! - IES and EULUMDAT use the same angles: conversion never rotates the C-planes (in the
 //!   corpus pairs that hold one luminaire in both formats the intensities agree plane by
 //!   plane at the same C, see tests/photometry.rs);
-//! - dimensions: [`LuminousShape`] has `length_m` along C0 and `width_m` along C90. IES
-//!   length (record A 9) lies along the 0-180 plane (LM-63-2002: width, length, height are
-//!   measured in Y, X, Z, X being the 0-180 plane); EULUMDAT length (lines 13/16) is taken
-//!   along C0 as well, so length maps to length. (luxpy's and QLumEdit's converters write the
-//!   LDT length into the IES *width* field while keeping the angles; the luxpy corpus pairs
-//!   show that swap. We follow the two specifications instead, and say so.)
+//! - dimensions: [`LuminousShape`] has `length_m` along C0 and `width_m` along C90, in the
+//!   file's own angles. IES length (record A 9) lies along the 0-180 plane and width along
+//!   90-270 (LM-63-2002: width, length, height in Y, X, Z). The EULUMDAT length (lines
+//!   13/16) is read along **C90** and its width along C0: the luxpy corpus pairs hold the
+//!   same intensities at the same C in .ldt and .ies, with the LDT length 300 mm written as
+//!   IES *width* 0.300 (QLumEdit's exporter does the same); with LM-63's width along 90-270
+//!   that puts the EULUMDAT length along C90 (European datasheets draw C0-C180 as the
+//!   transverse plane of a linear luminaire). So IES width <-> LDT length, IES length <->
+//!   LDT width, and the C angles are never rotated. "C0 along the length" therefore holds
+//!   for files that follow LM-63's convention; an EULUMDAT file's long axis is its C90.
+//!   The same luminaire exported "CIE" and "IESNA" style by one goniophotometer
+//!   (MAXWELL-8-T4 in the corpus) differs by a 90 degree rotation, I_IESNA(C) =
+//!   I_CIE(C + 90), not by a mirror: both keep C counter-clockwise. candela reads each
+//!   file in its own angles and does not guess which convention a file followed.
 //! - types A and B are resampled to C with the aim (H 0, V 0) at nadir ([`types_ab`]).
 //!
 //! Intensities are stored for the planes the source file stored, together with the

@@ -126,13 +126,16 @@ pub fn ies_signed_2002(shape: &LuminousShape) -> (f64, f64, f64, bool) {
     }
 }
 
-/// Decode LDT luminous-area fields (mm): length along C0, width along C90 (0 = circular,
-/// the length being the diameter), and the largest of the four luminous heights.
+/// Decode LDT luminous-area fields (mm). The EULUMDAT length (line 16) lies along C90 and
+/// the width (line 17) along C0: the corpus pairs (luxpy) and QLumEdit's converter write the
+/// LDT length into the IES width, which LM-63 puts along the 90-270 plane, with the C angles
+/// unchanged (see the orientation notes in [`super`]). Width 0 means circular, the length
+/// being the diameter. The height is the largest of the four luminous heights.
 pub fn ldt_shape(length_mm: f64, width_mm: f64, heights_mm: &[f64; 4]) -> LuminousShape {
-    let l = length_mm.abs() / 1000.0;
-    let w = width_mm.abs() / 1000.0;
+    let along_c90 = length_mm.abs() / 1000.0;
+    let along_c0 = width_mm.abs() / 1000.0;
     let h = heights_mm.iter().fold(0.0f64, |a, b| a.max(b.abs())) / 1000.0;
-    if l == 0.0 && w == 0.0 {
+    if along_c90 == 0.0 && along_c0 == 0.0 {
         return if h > 0.0 {
             LuminousShape::Box {
                 length_m: 0.0,
@@ -143,50 +146,53 @@ pub fn ldt_shape(length_mm: f64, width_mm: f64, heights_mm: &[f64; 4]) -> Lumino
             LuminousShape::Point
         };
     }
-    if w == 0.0 {
+    if along_c0 == 0.0 {
+        let d = along_c90;
         return if h > 0.0 {
             LuminousShape::VerticalCylinder {
-                length_m: l,
-                width_m: l,
+                length_m: d,
+                width_m: d,
                 height_m: h,
             }
         } else {
             LuminousShape::Ellipse {
-                length_m: l,
-                width_m: l,
+                length_m: d,
+                width_m: d,
             }
         };
     }
     if h > 0.0 {
         LuminousShape::Box {
-            length_m: l,
-            width_m: w,
+            length_m: along_c0,
+            width_m: along_c90,
             height_m: h,
         }
     } else {
         LuminousShape::Rectangle {
-            length_m: l,
-            width_m: w,
+            length_m: along_c0,
+            width_m: along_c90,
         }
     }
 }
 
-/// LDT luminous (length, width) in mm for a shape: circular shapes write width 0.
+/// LDT luminous (length, width, height) in mm for a shape, the inverse of [`ldt_shape`]:
+/// length = extent along C90, width = extent along C0, width 0 for a circle. The flag is
+/// false when the shape is not a rectangle, box or circle (written as its bounding box).
 pub fn ldt_luminous_mm(shape: &LuminousShape) -> (f64, f64, f64, bool) {
-    let (l, w, h) = shape.extent_m();
+    let (along_c0, along_c90, h) = shape.extent_m();
     let round = matches!(
         shape,
         LuminousShape::Ellipse { .. } | LuminousShape::VerticalCylinder { .. }
-    ) && l == w;
+    ) && along_c0 == along_c90;
     let exact = match shape {
         LuminousShape::Point | LuminousShape::Rectangle { .. } | LuminousShape::Box { .. } => true,
-        LuminousShape::Ellipse { .. } | LuminousShape::VerticalCylinder { .. } => l == w,
+        LuminousShape::Ellipse { .. } | LuminousShape::VerticalCylinder { .. } => round,
         _ => false,
     };
     let mm = |x: f64| x * 1000.0;
     if round {
-        (mm(l), 0.0, mm(h), exact)
+        (mm(along_c0), 0.0, mm(h), exact)
     } else {
-        (mm(l), mm(w), mm(h), exact)
+        (mm(along_c90), mm(along_c0), mm(h), exact)
     }
 }
