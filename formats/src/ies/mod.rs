@@ -153,6 +153,27 @@ impl IesFile {
             .map(|k| k.value.as_str())
     }
 
+    /// Where a `TILT=<file>` lives: the name resolved against the IES file's folder (LM-63
+    /// and Radiance ies2rad read it relative to the IES file). `None` unless the tilt is a
+    /// file. The caller reads it, parses it with [`parse_tilt_file`] and stores the data with
+    /// [`IesFile::set_tilt_data`]; a missing file is the caller's error to report.
+    pub fn tilt_file_path(&self, ies_path: &std::path::Path) -> Option<std::path::PathBuf> {
+        match &self.tilt {
+            Tilt::File { name, .. } => {
+                let dir = ies_path.parent().unwrap_or(std::path::Path::new(""));
+                Some(dir.join(name))
+            }
+            _ => None,
+        }
+    }
+
+    /// Store the data of a separate tilt file (no effect unless the tilt is a file).
+    pub fn set_tilt_data(&mut self, tilt: TiltData) {
+        if let Tilt::File { data, .. } = &mut self.tilt {
+            *data = Some(tilt);
+        }
+    }
+
     /// The record's tilt data, if it has any (INCLUDE, or a tilt file already loaded).
     pub fn tilt_data(&self) -> Option<&TiltData> {
         match &self.tilt {

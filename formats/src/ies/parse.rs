@@ -74,6 +74,7 @@ pub const FILE_GENERATION_TYPES: &[f64] = &[
 pub fn parse(bytes: &[u8]) -> Result<Parsed<IesFile>, ParseError> {
     check_bytes(bytes)?;
     let decoded = text::decode(bytes);
+    check_nul(&decoded.text)?;
     let mut warnings = decoded.warnings;
     let value = read_file(&decoded.text, &mut warnings)?;
     Ok(Parsed { value, warnings })
@@ -85,6 +86,7 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<IesFile>, ParseError> {
 pub fn parse_tilt_file(bytes: &[u8]) -> Result<Parsed<TiltData>, ParseError> {
     check_bytes(bytes)?;
     let decoded = text::decode(bytes);
+    check_nul(&decoded.text)?;
     let mut warnings = decoded.warnings;
     let t = decoded.text.as_str();
     let mut start = 0;
@@ -109,6 +111,19 @@ pub fn parse_tilt_file(bytes: &[u8]) -> Result<Parsed<TiltData>, ParseError> {
     })
 }
 
+/// A NUL byte means binary data (after decoding, so the place is right for either encoding).
+fn check_nul(t: &str) -> Result<(), ParseError> {
+    if t.as_bytes().contains(&0)
+        && let Some(i) = t.bytes().position(|b| b == 0)
+    {
+        return Err(ParseError::new(
+            pos_at(t, i),
+            "NUL byte: this is binary data, not an IES text file",
+        ));
+    }
+    Ok(())
+}
+
 /// Reject what cannot be text before decoding it.
 fn check_bytes(bytes: &[u8]) -> Result<(), ParseError> {
     if bytes.is_empty() {
@@ -118,15 +133,6 @@ fn check_bytes(bytes: &[u8]) -> Result<(), ParseError> {
         return Err(ParseError::new(
             Pos::new(1, 1),
             "the file is UTF-16 text (byte order mark FF FE or FE FF); save it as ASCII or UTF-8",
-        ));
-    }
-    if bytes.contains(&0)
-        && let Some(i) = bytes.iter().position(|&b| b == 0)
-    {
-        let pos = pos_at(&String::from_utf8_lossy(&bytes[..i]), i);
-        return Err(ParseError::new(
-            pos,
-            "NUL byte: this is binary data, not an IES text file",
         ));
     }
     Ok(())
