@@ -2,6 +2,7 @@
 
 mod cli_basic;
 mod formats_gonio;
+mod formats_ies;
 mod formats_ldt;
 mod photometry;
 mod util;
