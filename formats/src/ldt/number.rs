@@ -9,7 +9,7 @@
 //! else goes through `str::parse::<f64>`, which is also correctly rounded. Both paths give
 //! the same bits, so `parse(format!("{}", x)) == x` for every finite `x`.
 
-use nom::character::complete::{digit0, digit1, one_of};
+use nom::bytes::complete::{take_while, take_while_m_n, take_while1};
 use nom::combinator::{all_consuming, opt};
 use nom::{IResult, Parser};
 
@@ -45,19 +45,33 @@ impl NumberError {
     }
 }
 
+/// sign, integer digits, (separator, fraction digits), (exponent sign, exponent digits)
 type Parts<'a> = (
-    Option<char>,
-    &'a str,
-    Option<(char, &'a str)>,
-    Option<(char, Option<char>, &'a str)>,
+    &'a [u8],
+    &'a [u8],
+    Option<(&'a [u8], &'a [u8])>,
+    Option<(&'a [u8], &'a [u8], &'a [u8])>,
 );
 
-fn grammar(s: &str) -> IResult<&str, Parts<'_>> {
+fn sign(s: &[u8]) -> IResult<&[u8], &[u8]> {
+    take_while_m_n(0, 1, |b| b == b'+' || b == b'-')(s)
+}
+
+fn digits(s: &[u8]) -> IResult<&[u8], &[u8]> {
+    take_while(|b: u8| b.is_ascii_digit())(s)
+}
+
+/// The grammar, on bytes (every byte of a valid number is ASCII).
+fn grammar(s: &[u8]) -> IResult<&[u8], Parts<'_>> {
     all_consuming((
-        opt(one_of("+-")),
-        digit0,
-        opt((one_of(".,"), digit0)),
-        opt((one_of("eE"), opt(one_of("+-")), digit1)),
+        sign,
+        digits,
+        opt((take_while_m_n(1, 1, |b| b == b'.' || b == b','), digits)),
+        opt((
+            take_while_m_n(1, 1, |b| b == b'e' || b == b'E'),
+            sign,
+            take_while1(|b: u8| b.is_ascii_digit()),
+        )),
     ))
     .parse(s)
 }
@@ -70,18 +84,71 @@ const POW10: [f64; 23] = [
 
 /// Read one token (no surrounding whitespace) as a number.
 pub(crate) fn parse_number(tok: &str) -> Result<Number, NumberError> {
-    let lower = tok.trim_start_matches(['+', '-']).to_ascii_lowercase();
-    if matches!(lower.as_str(), "nan" | "inf" | "infinity") {
-        return Err(NumberError::NotFinite);
+    simple(tok.as_bytes()).map_or_else(|| parse_general(tok), Ok)
+}
+
+/// The shape nearly every value in real files has, `[-+]digits[.digits]` with at most 15
+/// significant digits, scanned in one pass; `None` sends anything else to the nom grammar.
+/// (A test checks that both give the same answers.)
+#[inline]
+fn simple(b: &[u8]) -> Option<Number> {
+    let (negative, rest) = match b.first()? {
+        b'-' => (true, &b[1..]),
+        b'+' => (false, &b[1..]),
+        _ => (false, b),
+    };
+    let mut mantissa: u64 = 0;
+    let mut digits = 0u32;
+    let mut any = false;
+    let mut frac_len: usize = 0;
+    let mut sep: Option<u8> = None;
+    for &c in rest {
+        match c {
+            b'0'..=b'9' => {
+                any = true;
+                if sep.is_some() {
+                    frac_len += 1;
+                }
+                if mantissa != 0 || c != b'0' {
+                    digits += 1;
+                    if digits > 15 {
+                        return None;
+                    }
+                    mantissa = mantissa * 10 + u64::from(c - b'0');
+                }
+            }
+            b'.' | b',' if sep.is_none() => sep = Some(c),
+            _ => return None,
+        }
     }
-    let (_, (sign, int, frac, exp)) = grammar(tok).map_err(|_| NumberError::NotANumber)?;
-    let frac_digits = frac.map(|(_, d)| d).unwrap_or("");
+    if !any || frac_len > 22 {
+        return None;
+    }
+    let v = mantissa as f64 / POW10[frac_len];
+    Some(Number {
+        value: if negative { -v } else { v },
+        comma: sep == Some(b','),
+        integral: sep.is_none(),
+    })
+}
+
+/// The full grammar (exponents, long mantissas) and the error cases.
+fn parse_general(tok: &str) -> Result<Number, NumberError> {
+    let Ok((_, (sign, int, frac, exp))) = grammar(tok.as_bytes()) else {
+        let unsigned = tok.trim_start_matches(['+', '-']);
+        let words = ["nan", "inf", "infinity"];
+        if words.iter().any(|w| unsigned.eq_ignore_ascii_case(w)) {
+            return Err(NumberError::NotFinite);
+        }
+        return Err(NumberError::NotANumber);
+    };
+    let frac_digits = frac.map_or(&b""[..], |(_, d)| d);
     if int.is_empty() && frac_digits.is_empty() {
         return Err(NumberError::NotANumber);
     }
-    let comma = matches!(frac, Some((',', _)));
+    let comma = matches!(frac, Some((sep, _)) if sep == b",");
     let integral = frac.is_none() && exp.is_none();
-    let negative = sign == Some('-');
+    let negative = sign == b"-";
 
     let value = match fast_path(int, frac_digits, exp) {
         Some(v) => v,
@@ -99,10 +166,10 @@ pub(crate) fn parse_number(tok: &str) -> Result<Number, NumberError> {
 }
 
 /// Clinger's fast path: mantissa below 2^53 and |exponent| <= 22 is exact in one operation.
-fn fast_path(int: &str, frac: &str, exp: Option<(char, Option<char>, &str)>) -> Option<f64> {
+fn fast_path(int: &[u8], frac: &[u8], exp: Option<(&[u8], &[u8], &[u8])>) -> Option<f64> {
     let mut mantissa: u64 = 0;
     let mut digits = 0u32;
-    for b in int.bytes().chain(frac.bytes()) {
+    for &b in int.iter().chain(frac) {
         if mantissa == 0 && b == b'0' {
             continue;
         }
@@ -117,14 +184,16 @@ fn fast_path(int: &str, frac: &str, exp: Option<(char, Option<char>, &str)>) -> 
         if edigits.len() > 4 {
             return None;
         }
-        let e: i64 = edigits.parse().ok()?;
-        e10 = if esign == Some('-') { -e } else { e };
+        let e = edigits
+            .iter()
+            .fold(0i64, |acc, &d| acc * 10 + i64::from(d - b'0'));
+        e10 = if esign == b"-" { -e } else { e };
     }
     let e10 = e10 - frac.len() as i64;
-    let m = mantissa as f64;
     if mantissa == 0 {
         return Some(0.0);
     }
+    let m = mantissa as f64;
     if (0..=22).contains(&e10) {
         Some(m * POW10[e10 as usize])
     } else if (-22..0).contains(&e10) {
@@ -180,6 +249,36 @@ mod tests {
             "-1e999999999",
         ] {
             assert_eq!(parse_number(bad), Err(NumberError::NotFinite), "{bad:?}");
+        }
+    }
+
+    #[test]
+    fn one_pass_scanner_agrees_with_the_grammar() {
+        let mut x = 0.377_f64;
+        for i in 0..5000 {
+            x = (x * 13.7 + 0.123).fract();
+            let v = x * 10f64.powi(i % 9 - 3);
+            for s in [
+                format!("{v}"),
+                format!("{v:.3}"),
+                format!("-{v:.1}"),
+                format!("{:.2}", v).replace('.', ","),
+                format!("+{}", (v * 1000.0) as u64),
+                format!("{v:.0}."),
+            ] {
+                let fast = simple(s.as_bytes());
+                let general = parse_general(&s);
+                if let Some(f) = fast {
+                    assert_eq!(Ok(f), general, "{s}");
+                }
+            }
+        }
+        assert_eq!(
+            simple(b"-0").map(|n| n.value.to_bits()),
+            Some((-0.0f64).to_bits())
+        );
+        for s in ["", "-", ".", ",", "1.2.3", "1e5", "nan", "12a"] {
+            assert_eq!(simple(s.as_bytes()), None, "{s}");
         }
     }
 
