@@ -234,6 +234,12 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
     for rec in records {
         let rec = rec.map_err(|e| csv_error(&e, line_base))?;
         let (line_no, raw) = line_at(rec.position());
+        if let Some(i) = rec.iter().position(|f| f.contains(['\r', '\n'])) {
+            return Err(ParseError::new(
+                Pos::new(line_no, field_column(raw, i)),
+                "a quoted field runs over a line end; a reading is one line",
+            ));
+        }
         if rec.len() == 1 && rec[0].is_empty() {
             continue; // a blank line
         }
@@ -544,6 +550,13 @@ mod tests {
         let e = parse(bad.as_bytes()).unwrap_err();
         assert_eq!(e.pos, Pos::new(8, 12));
         assert_eq!(e.message, "6 fields, but the header row (line 7) has 5");
+        let bad = SAMPLE.replace(
+            "0,0,10,0,2026-12-14T10:00:00",
+            "0,0,10,0,\"2026-12-14\n10:00\"",
+        );
+        let e = parse(bad.as_bytes()).unwrap_err();
+        assert_eq!(e.pos, Pos::new(8, 10));
+        assert!(e.message.contains("runs over a line end"), "{e}");
         let bad = SAMPLE.replace("0,10,9.85", "0,190,9.85");
         assert!(
             parse(bad.as_bytes())

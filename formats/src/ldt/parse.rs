@@ -80,8 +80,26 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<LdtFile>, ParseError> {
 }
 
 fn read_file(r: &mut Reader<'_>) -> Result<LdtFile, ParseError> {
-    let company = r.text("company identification")?;
+    let mut company = r.text("company identification")?;
+    // A file saved twice by a BOM-writing tool has a second BOM, which decoding leaves.
+    if company.starts_with('\u{feff}') {
+        company = company.trim_start_matches('\u{feff}').to_string();
+        r.warnings.push(Warning::at(
+            Pos::new(1, 1),
+            "bom",
+            "the text starts with another byte order mark; ignored",
+        ));
+    }
     let (ityp, ityp_pos) = r.int_line("Ityp, type indicator")?;
+    let Ok(ityp) = i32::try_from(ityp) else {
+        return Err(ParseError::new(
+            ityp_pos,
+            format!(
+                "line {} (Ityp, type indicator): {ityp} is out of range",
+                ityp_pos.line
+            ),
+        ));
+    };
     if !(1..=3).contains(&ityp) {
         r.warnings.push(Warning::at(
             ityp_pos,
@@ -273,7 +291,7 @@ fn read_file(r: &mut Reader<'_>) -> Result<LdtFile, ParseError> {
 
     let file = LdtFile {
         company,
-        ityp: ityp as i32,
+        ityp,
         isym,
         mc,
         dc_deg,
@@ -969,6 +987,12 @@ mod tests {
     fn warnings_for_usable_oddities() {
         let s = replace_line(&sample(), 2, "0");
         assert_eq!(codes(&ok(&s)), vec!["ityp"]);
+        let e = err(&replace_line(&sample(), 2, "4294967297"));
+        assert!(e.message.contains("out of range"), "{e}");
+        let s = format!("\u{feff}\u{feff}{}", sample());
+        let p = ok(&s);
+        assert_eq!(codes(&p), vec!["bom", "bom"]);
+        assert_eq!(p.value.company, "ACME");
         let s = sample().trim_end().to_string() + "\r\n12 13\r\n";
         let p = ok(&s);
         let w = p
