@@ -83,6 +83,7 @@ const POW10: [f64; 23] = [
 ];
 
 /// Read one token (no surrounding whitespace) as a number.
+#[inline]
 pub(crate) fn parse_number(tok: &str) -> Result<Number, NumberError> {
     simple(tok.as_bytes()).map_or_else(|| parse_general(tok), Ok)
 }
@@ -133,6 +134,7 @@ fn simple(b: &[u8]) -> Option<Number> {
 }
 
 /// The full grammar (exponents, long mantissas) and the error cases.
+#[inline(never)]
 fn parse_general(tok: &str) -> Result<Number, NumberError> {
     let Ok((_, (sign, int, frac, exp))) = grammar(tok.as_bytes()) else {
         let unsigned = tok.trim_start_matches(['+', '-']);

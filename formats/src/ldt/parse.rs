@@ -45,15 +45,16 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<LdtFile>, ParseError> {
             "the file is empty or blank: an EULUMDAT file has at least 42 lines",
         ));
     }
-    let lines = text::lines(src);
     let mut r = Reader {
-        lines: &lines,
-        next: 0,
+        text: src,
+        iter: text::LineIter::new(src),
+        line_no: 0,
+        last_line: "",
         warnings: decoded.warnings,
         comma: None,
         commas: 0,
     };
-    let file = read_file(&mut r)?;
+    let (file, last_line) = read_file(&mut r)?;
     let mut warnings = r.warnings;
     if let Some((pos, what)) = r.comma {
         warnings.push(Warning::at(
@@ -66,9 +67,8 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<LdtFile>, ParseError> {
         ));
     }
     if !src.ends_with(['\n', '\r']) {
-        let last = lines.len() as u32;
         warnings.push(Warning::at(
-            Pos::new(last, 1),
+            Pos::new(last_line, 1),
             "no-final-newline",
             "the last line has no line end",
         ));
@@ -79,7 +79,8 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<LdtFile>, ParseError> {
     })
 }
 
-fn read_file(r: &mut Reader<'_>) -> Result<LdtFile, ParseError> {
+/// The record, and the number of the file's last line.
+fn read_file(r: &mut Reader<'_>) -> Result<(LdtFile, u32), ParseError> {
     let mut company = r.text("company identification")?;
     // A file saved twice by a BOM-writing tool has a second BOM, which decoding leaves.
     if company.starts_with('\u{feff}') {
@@ -161,7 +162,8 @@ fn read_file(r: &mut Reader<'_>) -> Result<LdtFile, ParseError> {
             ),
         ));
     }
-    let remaining_lines = r.lines.len() - r.next;
+    // Every line but the last ends with at least one byte.
+    let remaining_lines = r.text.len() - r.iter.offset() + 1;
     // A count the rest of the file cannot hold even at one line per set is absurd; a count
     // that is merely too large is caught line by line, with a message saying where.
     if n_sets as u128 > remaining_lines as u128 {
@@ -169,7 +171,7 @@ fn read_file(r: &mut Reader<'_>) -> Result<LdtFile, ParseError> {
             n_pos,
             format!(
                 "line {} (n, number of standard lamp sets): {n_sets} lamp sets need {} lines \
-                 but the file has only {remaining_lines} more",
+                 but the rest of the file has room for at most {remaining_lines}",
                 n_pos.line,
                 n_sets as u128 * 6
             ),
@@ -222,7 +224,7 @@ fn read_file(r: &mut Reader<'_>) -> Result<LdtFile, ParseError> {
     }
 
     check_mc_symmetry(isym, mc, mc_pos)?;
-    let mut tail = Tail::new(r.lines, r.next);
+    let mut tail = Tail::new(r.text, r.iter.offset(), r.line_no + 1);
     check_tail_counts(isym, mc, mc_pos, ng, ng_pos, &tail)?;
     let stored = LdtFile::stored_planes(isym, mc);
 
@@ -279,7 +281,7 @@ fn read_file(r: &mut Reader<'_>) -> Result<LdtFile, ParseError> {
             extra += 1;
         }
         r.warnings.push(Warning::at(
-            first.pos(),
+            tail.pos_of(&first),
             "trailing-data",
             format!(
                 "{extra} value(s) after the last intensity, starting with '{}'; ignored \
@@ -320,7 +322,7 @@ fn read_file(r: &mut Reader<'_>) -> Result<LdtFile, ParseError> {
     };
     consistency_warnings(&file, dc_pos, dg_pos, mc_pos, &mut r.warnings);
     long_text_warnings(&file, &mut r.warnings);
-    Ok(file)
+    Ok((file, tail.last_line()))
 }
 
 /// Reject counts that the rest of the file cannot hold, before allocating for them.
@@ -518,8 +520,11 @@ fn column(line: &str, byte: usize) -> u32 {
 
 /// Line-by-line reader for the header, collecting warnings.
 struct Reader<'a> {
-    lines: &'a [(usize, &'a str)],
-    next: usize,
+    text: &'a str,
+    iter: text::LineIter<'a>,
+    /// Number of the line last read (0 before the first).
+    line_no: u32,
+    last_line: &'a str,
     warnings: Vec<Warning>,
     /// Where the first decimal comma was, and in which field.
     comma: Option<(Pos, String)>,
@@ -529,21 +534,19 @@ struct Reader<'a> {
 impl<'a> Reader<'a> {
     /// Position of the line last read.
     fn last_pos(&self) -> Pos {
-        Pos::new(self.next as u32, 1)
+        Pos::new(self.line_no, 1)
     }
 
     fn line(&mut self, field: &dyn Fn() -> String) -> Result<(u32, &'a str), ParseError> {
-        match self.lines.get(self.next) {
-            Some(&(_, text)) => {
-                self.next += 1;
-                Ok((self.next as u32, text))
+        match self.iter.next() {
+            Some((_, text)) => {
+                self.line_no += 1;
+                self.last_line = text;
+                Ok((self.line_no, text))
             }
             None => {
-                let last = self.lines.len() as u32;
-                let col = self
-                    .lines
-                    .last()
-                    .map_or(1, |(_, t)| t.chars().count() as u32 + 1);
+                let last = self.line_no;
+                let col = self.last_line.chars().count() as u32 + 1;
                 Err(ParseError::new(
                     Pos::new(last.max(1), col),
                     format!(
@@ -682,6 +685,7 @@ impl<'a> Reader<'a> {
     ) -> Result<f64, ParseError> {
         let Some(tok) = tail.next_token() else {
             let (line, col) = tail.end();
+            let (line, col) = (line.max(1), col);
             return Err(ParseError::new(
                 Pos::new(line, col),
                 format!("file ended at line {line} while reading {}", field()),
@@ -690,12 +694,12 @@ impl<'a> Reader<'a> {
         match parse_number(tok.text) {
             Ok(n) => {
                 if n.comma {
-                    self.note_comma(tok.pos(), &field);
+                    self.note_comma(tail.pos_of(&tok), &field);
                 }
                 Ok(n.value)
             }
             Err(e) => Err(ParseError::new(
-                tok.pos(),
+                tail.pos_of(&tok),
                 format!(
                     "{}: {}, found '{}'",
                     field(),
@@ -714,94 +718,123 @@ impl<'a> Reader<'a> {
 #[derive(Clone, Copy)]
 struct Token<'a> {
     text: &'a str,
-    /// 0-based index into the line list.
-    line_idx: usize,
-    /// The full line, for the column.
-    line: &'a str,
-    /// Byte offset of the token in its line.
-    byte: usize,
+    /// Byte offset of the token in the text.
+    start: usize,
+    /// Its 1-based line, and the byte offset where that line starts.
+    line: u32,
+    line_start: usize,
 }
 
-impl Token<'_> {
-    fn pos(&self) -> Pos {
-        Pos::new(self.line_idx as u32 + 1, column(self.line, self.byte))
-    }
-}
-
-/// The numeric tail as a stream of tokens, across line ends.
+/// The numeric tail as a stream of tokens, across line ends, scanned straight from the
+/// text (line numbers are counted on the way; columns are computed only when asked for).
 struct Tail<'a> {
-    lines: &'a [(usize, &'a str)],
-    line_idx: usize,
-    byte: usize,
-    tokens_on_line: usize,
+    text: &'a str,
+    at: usize,
+    line: u32,
+    line_start: usize,
+    /// A line end was crossed since the last token (or nothing was read yet).
+    fresh_line: bool,
     last: Option<Token<'a>>,
     /// The first line that held more than one value.
     multi: Option<Pos>,
 }
 
 impl<'a> Tail<'a> {
-    fn new(lines: &'a [(usize, &'a str)], first_line: usize) -> Self {
+    fn new(text: &'a str, offset: usize, line: u32) -> Self {
         Tail {
-            lines,
-            line_idx: first_line,
-            byte: 0,
-            tokens_on_line: 0,
+            text,
+            at: offset,
+            line,
+            line_start: offset,
+            fresh_line: true,
             last: None,
             multi: None,
         }
     }
 
     fn remaining_bytes(&self) -> usize {
-        self.lines[self.line_idx.min(self.lines.len())..]
-            .iter()
-            .map(|(_, t)| t.len() + 1)
-            .sum()
+        self.text.len() - self.at
+    }
+
+    fn pos_of(&self, tok: &Token<'_>) -> Pos {
+        Pos::new(
+            tok.line,
+            text::column_of(self.text, tok.line_start, tok.start),
+        )
     }
 
     fn next_token(&mut self) -> Option<Token<'a>> {
-        while let Some(&(_, line)) = self.lines.get(self.line_idx) {
-            let bytes = line.as_bytes();
-            let mut i = self.byte;
-            while i < bytes.len() && bytes[i].is_ascii_whitespace() {
-                i += 1;
+        let b = self.text.as_bytes();
+        let mut i = self.at;
+        while i < b.len() {
+            // Every ASCII whitespace byte is at most b' '.
+            if b[i] > b' ' {
+                break;
             }
-            if i == bytes.len() {
-                self.line_idx += 1;
-                self.byte = 0;
-                self.tokens_on_line = 0;
-                continue;
+            match b[i] {
+                b'\n' => {
+                    self.line += 1;
+                    self.line_start = i + 1;
+                    self.fresh_line = true;
+                }
+                b'\r' if b.get(i + 1) != Some(&b'\n') => {
+                    self.line += 1;
+                    self.line_start = i + 1;
+                    self.fresh_line = true;
+                }
+                c if c.is_ascii_whitespace() => {}
+                _ => break,
             }
-            let start = i;
-            while i < bytes.len() && !bytes[i].is_ascii_whitespace() {
-                i += 1;
-            }
-            self.byte = i;
-            self.tokens_on_line += 1;
-            let tok = Token {
-                text: &line[start..i],
-                line_idx: self.line_idx,
-                line,
-                byte: start,
-            };
-            if self.tokens_on_line == 2 && self.multi.is_none() {
-                self.multi = Some(tok.pos());
-            }
-            self.last = Some(tok);
-            return Some(tok);
+            i += 1;
         }
-        None
+        if i == b.len() {
+            self.at = i;
+            return None;
+        }
+        let start = i;
+        while i < b.len() && (b[i] > b' ' || !b[i].is_ascii_whitespace()) {
+            i += 1;
+        }
+        self.at = i;
+        let tok = Token {
+            // Cut at ASCII bytes only, so always on character boundaries.
+            text: &self.text[start..i],
+            start,
+            line: self.line,
+            line_start: self.line_start,
+        };
+        if !self.fresh_line && self.multi.is_none() {
+            self.multi = Some(self.pos_of(&tok));
+        }
+        self.fresh_line = false;
+        self.last = Some(tok);
+        Some(tok)
     }
 
     fn last_pos(&self) -> Option<Pos> {
-        self.last.map(|t| t.pos())
+        self.last.map(|t| self.pos_of(&t))
     }
 
-    /// Line and column just after the last character of the file.
-    fn end(&self) -> (u32, u32) {
-        match self.lines.last() {
-            Some((_, t)) => (self.lines.len() as u32, t.chars().count() as u32 + 1),
-            None => (1, 1),
+    /// Number of the last line, once the scan has reached the end of the text.
+    fn last_line(&self) -> u32 {
+        if self.at == self.line_start && self.line > 1 && self.at == self.text.len() {
+            self.line - 1
+        } else {
+            self.line
         }
+    }
+
+    /// Line and column just after the last character of the file (on its last line).
+    fn end(&self) -> (u32, u32) {
+        let t = self.text;
+        let mut end = t.len();
+        if t.ends_with("\r\n") {
+            end -= 2;
+        } else if t.ends_with(['\n', '\r']) {
+            end -= 1;
+        }
+        let p = text::pos_at(t, end);
+        (p.line, p.column)
     }
 }
 
