@@ -199,10 +199,15 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
     for (i, name) in header.iter().enumerate() {
         let pos = Pos::new(header_line, field_column(header_raw, i));
         let Some(k) = COLUMNS.iter().position(|c| c.eq_ignore_ascii_case(name)) else {
+            let hint = if name.contains([';', '\t']) {
+                "; the separator is a comma"
+            } else {
+                ""
+            };
             return Err(ParseError::new(
                 pos,
                 format!(
-                    "unknown column '{name}' (the columns are {})",
+                    "unknown column '{name}' (the columns are {}{hint})",
                     COLUMNS.join(", ")
                 ),
             ));
@@ -536,6 +541,12 @@ mod tests {
             e.message.starts_with("unknown column 'incidnce_deg'"),
             "{e}"
         );
+        let bad = SAMPLE.replace(
+            "c_deg,gamma_deg,lux,incidence_deg,timestamp",
+            "c_deg;gamma_deg;lux",
+        );
+        let e = parse(bad.as_bytes()).unwrap_err();
+        assert!(e.message.ends_with("; the separator is a comma)"), "{e}");
         let bad = SAMPLE.replace("c_deg,gamma_deg,lux,", "c_deg,gamma_deg,");
         let e = parse(bad.as_bytes()).unwrap_err();
         assert!(

@@ -26,8 +26,13 @@ const TEXT_LIMIT: usize = 80;
 ///
 /// Accepts, with a warning each: a UTF-8 BOM, Latin-1 bytes, CRLF/LF/CR or mixed line ends,
 /// no final newline, decimal commas, several values on one line in the numeric tail, Ityp
-/// outside 1-3, Dc/Dg that disagree with the angle lists, Mc not divisible as Isym needs,
-/// more than 20 lamp sets, text fields over 80 characters, values after the last intensity.
+/// outside 1-3, Dc/Dg that disagree with the angle lists, stored planes that do not end on
+/// the symmetry plane, no or more than 20 lamp sets, text fields over 80 characters,
+/// negative intensities, values after the last intensity.
+///
+/// Fails, naming line, column and field, on: truncation, non-numbers, NaN and infinities,
+/// Isym outside 0-4, Mc or Ng below 1 or more than the file can hold, Mc not divisible by
+/// 2 (Isym 2, 3) or 4 (Isym 4), angles that do not increase or leave their range.
 ///
 /// ```
 /// let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"),
