@@ -5,4 +5,5 @@ mod formats_gonio;
 mod formats_ies;
 mod formats_ldt;
 mod photometry;
+mod scene;
 mod util;
