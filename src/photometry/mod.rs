@@ -12,6 +12,7 @@
 //! no expansion happens unless a caller asks for it.
 
 mod distribution;
+pub mod from_gonio;
 mod info;
 mod model;
 
