@@ -834,3 +834,20 @@ fn cli_fit_bad_arguments_and_inputs() {
     );
     assert!(!dir.join("s.json").exists());
 }
+
+#[test]
+fn fit_sampled_on_the_original_grid_is_a_distribution() {
+    let d = asymmetric();
+    let (fitted, _) = fit_distribution(&d, &FitOptions::default(), None).unwrap();
+    let back = fitted.to_distribution();
+    assert_eq!(back.c_deg(), d.c_deg());
+    assert_eq!(back.gamma_deg(), d.gamma_deg());
+    assert_eq!(back.symmetry(), d.symmetry());
+    for (a, b) in back.intensities_cd().iter().zip(d.intensities_cd()) {
+        assert!((a - b).abs() < 1e-3 * d.max_stored_cd(), "{a} vs {b}");
+    }
+    // Any stage can take either model through the one trait.
+    let models: [&dyn IntensityModel; 2] = [&d, &fitted];
+    let v: Vec<f64> = models.iter().map(|m| m.intensity_cd(33.0, 41.0)).collect();
+    assert!((v[0] - v[1]).abs() < 1e-3 * v[0], "{v:?}");
+}
