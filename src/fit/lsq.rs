@@ -80,7 +80,7 @@ pub fn solve(x: &[f64], b: &[f64], degree: usize) -> Solution {
 }
 
 /// Held-out error estimates of one degree.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct HeldOut {
     /// Root mean square of the exact leave-one-out residuals, r_i / (1 - h_i).
     pub loocv_rms: f64,
@@ -88,6 +88,25 @@ pub struct HeldOut {
     pub gcv_rms: f64,
     /// The largest leverage h_i (1 means the fit passes through that sample whatever it is).
     pub max_leverage: f64,
+    /// The least-squares coefficients at this degree (empty where the degree is unusable).
+    pub coefficients: Vec<f64>,
+}
+
+/// Every degree 0..=max of one curve, from one QR factorisation.
+#[derive(Debug, Clone)]
+pub struct Nested {
+    /// Per degree.
+    pub degrees: Vec<HeldOut>,
+    r: DMatrix<f64>,
+}
+
+impl Nested {
+    /// Condition number of the design matrix at `degree`: its singular values are those of
+    /// the leading (degree + 1) block of R, since Q has orthonormal columns.
+    pub fn condition(&self, degree: usize) -> f64 {
+        let k = degree + 1;
+        condition_number(&self.r.view((0, 0), (k, k)).clone_owned())
+    }
 }
 
 /// Held-out error of every degree 0..=max_degree from one QR factorisation.
@@ -98,7 +117,7 @@ pub struct HeldOut {
 /// sample i is then r_i / (1 - h_i) exactly (the PRESS identity); generalised
 /// cross-validation replaces each h_i by their mean p / m. Degrees whose new column adds
 /// (numerically) nothing are marked infinite.
-pub fn held_out(x: &[f64], b: &[f64], max_degree: usize) -> Vec<HeldOut> {
+pub fn held_out(x: &[f64], b: &[f64], max_degree: usize) -> Nested {
     let m = x.len();
     let a = design_matrix(x, max_degree);
     let qr = a.qr();
@@ -117,6 +136,7 @@ pub fn held_out(x: &[f64], b: &[f64], max_degree: usize) -> Vec<HeldOut> {
         loocv_rms: f64::INFINITY,
         gcv_rms: f64::INFINITY,
         max_leverage: 1.0,
+        coefficients: Vec::new(),
     };
     for k in 0..=max_degree {
         if r[(k, k)].abs() <= rmax * (m as f64) * 1e-13 {
@@ -128,8 +148,17 @@ pub fn held_out(x: &[f64], b: &[f64], max_degree: usize) -> Vec<HeldOut> {
         }
         let p = (k + 1) as f64;
         if dependent || p >= m as f64 {
-            out.push(dead);
+            out.push(dead.clone());
             continue;
+        }
+        // Back substitution on the leading block: R_k c = (Q^T b)_k.
+        let mut c = vec![0.0; k + 1];
+        for i in (0..=k).rev() {
+            let mut acc = qtb[i];
+            for j in i + 1..=k {
+                acc -= r[(i, j)] * c[j];
+            }
+            c[i] = acc / r[(i, i)];
         }
         let mut rss = 0.0;
         let mut press = 0.0;
@@ -150,9 +179,10 @@ pub fn held_out(x: &[f64], b: &[f64], max_degree: usize) -> Vec<HeldOut> {
             loocv_rms: (press / m as f64).sqrt(),
             gcv_rms: (rss / m as f64).sqrt() / (1.0 - p / m as f64),
             max_leverage,
+            coefficients: c,
         });
     }
-    out
+    Nested { degrees: out, r }
 }
 
 #[cfg(test)]
@@ -199,7 +229,13 @@ mod tests {
             sum += e * e;
         }
         let brute = (sum / x.len() as f64).sqrt();
-        let f = fast[2].loocv_rms;
+        let f = fast.degrees[2].loocv_rms;
+        let c = &fast.degrees[2].coefficients;
+        let s = solve(&x, &b, 2);
+        for (a, b) in c.iter().zip(&s.coefficients) {
+            assert!((a - b).abs() < 1e-12);
+        }
+        assert!((fast.condition(2) - s.condition).abs() < 1e-9 * s.condition);
         assert!((f - brute).abs() < 1e-12 * brute.max(1.0), "{f} vs {brute}");
     }
 }

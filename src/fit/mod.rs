@@ -259,6 +259,28 @@ pub fn fit_curve(
             ),
         });
     }
+    if solution.condition > select::MAX_CONDITION && !solution.rank_deficient {
+        warnings.push(FitWarning {
+            c_deg,
+            message: format!(
+                "degree {degree}: condition number {:.3e} (above {:.0e}); the fit may swing \
+                 between samples: lower --degree or use auto",
+                solution.condition,
+                select::MAX_CONDITION
+            ),
+        });
+    }
+    let swing = select::excursion(&solution.coefficients, &x, &b, peak_cd);
+    if swing > 0.0 {
+        warnings.push(FitWarning {
+            c_deg,
+            message: format!(
+                "degree {degree}: between samples the fit leaves the range of its \
+                 neighbours by up to {}% of the peak",
+                crate::util::fixed(100.0 * swing, 2)
+            ),
+        });
+    }
     if peak_cd == 0.0 {
         warnings.push(FitWarning {
             c_deg,
