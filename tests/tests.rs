@@ -1,6 +1,7 @@
 //! All integration tests, in one binary (one link step).
 
 mod cli_basic;
+mod fit;
 mod formats_gonio;
 mod formats_ies;
 mod formats_ldt;

@@ -38,6 +38,7 @@ mod distribution;
 pub mod dump;
 mod error;
 pub mod flux;
+pub mod from_gonio;
 pub mod from_ies;
 pub mod from_ldt;
 mod info;
