@@ -1,20 +1,227 @@
-//! `candela catalog`. (Being built.)
+//! `candela catalog`: datasheets, index.html, catalog.csv and JSON summaries for many
+//! luminaires, built in parallel.
+//!
+//! Inputs are files or folders (searched recursively for `.ies` and `.ldt`, any case),
+//! sorted by the name shown for them, so page names and row order never depend on the
+//! file system or the thread count. Results are collected in input order; each output is
+//! compared with what is on disk and only changed files are rewritten.
 
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+
 use super::{CliError, Ctx};
+use crate::catalog::{
+    Failure, Sheet, catalog_csv, datasheet_html, index_html, page_names, summary_json,
+};
+use crate::util::AtomicOutputs;
 
 /// Arguments of `candela catalog`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Inputs.
-    pub inputs: Vec<std::path::PathBuf>,
+    /// Files and folders (folders are searched recursively for .ies and .ldt files).
+    #[arg(required = true)]
+    pub inputs: Vec<PathBuf>,
+    /// Output folder (created if missing).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Worker threads (default: one per core).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Write a make depfile (target: index.html) naming every file read.
+    #[arg(long)]
+    pub depfile: Option<PathBuf>,
+}
+
+/// One input: where to read it and the name to show for it (never absolute).
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
+struct Input {
+    shown: String,
+    path: PathBuf,
+}
+
+fn is_photometry(p: &Path) -> bool {
+    p.extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.eq_ignore_ascii_case("ies") || e.eq_ignore_ascii_case("ldt"))
+        .unwrap_or(false)
+}
+
+/// A path as shown: with `/` separators, and without anything before the last component
+/// when it is absolute.
+fn shown(p: &Path) -> String {
+    if p.is_absolute() {
+        p.file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    } else {
+        let parts: Vec<String> = p
+            .components()
+            .filter(|c| !matches!(c, std::path::Component::CurDir))
+            .map(|c| c.as_os_str().to_string_lossy().into_owned())
+            .collect();
+        parts.join("/")
+    }
+}
+
+fn walk(dir: &Path, shown_dir: &str, out: &mut Vec<Input>) -> std::io::Result<()> {
+    let mut entries: Vec<_> = std::fs::read_dir(dir)?.collect::<Result<_, _>>()?;
+    entries.sort_by_key(|e| e.file_name());
+    for e in entries {
+        let path = e.path();
+        let name = e.file_name().to_string_lossy().into_owned();
+        let shown_path = if shown_dir.is_empty() {
+            name
+        } else {
+            format!("{shown_dir}/{name}")
+        };
+        // file_type does not follow symlinks: a linked folder is not entered (no loops).
+        if e.file_type()?.is_dir() {
+            walk(&path, &shown_path, out)?;
+        } else if path.is_file() && is_photometry(&path) {
+            out.push(Input {
+                shown: shown_path,
+                path,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Expand the arguments into inputs; arguments that cannot be read become failures.
+fn collect(args: &[PathBuf]) -> (Vec<Input>, Vec<Failure>) {
+    let mut inputs = Vec::new();
+    let mut failures = Vec::new();
+    for a in args {
+        let shown_a = shown(a);
+        if a.is_dir() {
+            let base = if a.is_absolute() {
+                String::new()
+            } else {
+                shown_a.clone()
+            };
+            if let Err(e) = walk(a, &base, &mut inputs) {
+                failures.push(Failure {
+                    source: shown_a.clone(),
+                    message: format!("{shown_a}: error: {e}"),
+                });
+            }
+        } else if a.is_file() {
+            inputs.push(Input {
+                shown: shown_a,
+                path: a.clone(),
+            });
+        } else {
+            failures.push(Failure {
+                source: shown_a.clone(),
+                message: format!("{shown_a}: error: no such file or folder"),
+            });
+        }
+    }
+    inputs.sort();
+    inputs.dedup_by(|a, b| a.path == b.path);
+    (inputs, failures)
+}
+
+fn build_one(input: &Input, page: &str) -> Result<(Sheet, Vec<PathBuf>), Failure> {
+    let fail = |message: String| Failure {
+        source: input.shown.clone(),
+        // The loader names the path it was given; show the relative name instead.
+        message: message.replace(&*input.path.to_string_lossy(), &input.shown),
+    };
+    let (dist, read) = super::plot::load(&input.path).map_err(|e| fail(e.to_string()))?;
+    let sheet = Sheet::build(input.shown.clone(), page.to_string(), &dist)
+        .map_err(|e| fail(format!("{}: error: {e}", input.shown)))?;
+    Ok((sheet, read))
+}
+
+fn progress(len: usize, quiet: bool) -> ProgressBar {
+    let target = if quiet {
+        ProgressDrawTarget::hidden()
+    } else {
+        // Hidden by indicatif itself when stderr is not a terminal.
+        ProgressDrawTarget::stderr()
+    };
+    let bar = ProgressBar::with_draw_target(Some(len as u64), target);
+    if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} files ({per_sec})") {
+        bar.set_style(style);
+    }
+    bar
 }
 
 /// Run `candela catalog`.
 pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
-    let _ = (args, ctx);
-    Err(CliError::failed(
-        "error: `candela catalog` is not built yet",
-    ))
+    let (inputs, mut failures) = collect(&args.inputs);
+    if inputs.is_empty() && failures.is_empty() {
+        return Err(CliError::failed(
+            "error: no .ies or .ldt files found in the inputs",
+        ));
+    }
+    let shown: Vec<String> = inputs.iter().map(|i| i.shown.clone()).collect();
+    let pages = page_names(&shown);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.unwrap_or(0))
+        .build()
+        .map_err(|e| CliError::failed(format!("error: cannot start worker threads: {e}")))?;
+    let bar = progress(inputs.len(), ctx.quiet);
+    // par_iter().map().collect() keeps input order, whatever thread did the work.
+    let results: Vec<Result<(Sheet, Vec<PathBuf>), Failure>> = pool.install(|| {
+        inputs
+            .par_iter()
+            .zip(pages.par_iter())
+            .map(|(input, page)| {
+                let r = build_one(input, page);
+                bar.inc(1);
+                r
+            })
+            .collect()
+    });
+    bar.finish_and_clear();
+
+    let mut sheets = Vec::new();
+    let mut read = Vec::new();
+    for r in results {
+        match r {
+            Ok((s, files)) => {
+                sheets.push(s);
+                read.extend(files);
+            }
+            Err(f) => failures.push(f),
+        }
+    }
+    let dir = &args.output;
+    let mut outputs = AtomicOutputs::new();
+    for s in &sheets {
+        outputs.add(dir.join(format!("{}.html", s.page)), datasheet_html(s));
+        outputs.add(dir.join(format!("{}.json", s.page)), summary_json(s));
+    }
+    outputs.add(dir.join("catalog.csv"), catalog_csv(&sheets, &failures));
+    let index = dir.join("index.html");
+    outputs.add(&index, index_html(&sheets, &failures));
+    if let Some(dep) = &args.depfile {
+        outputs.add(
+            dep,
+            super::depfile::render(std::slice::from_ref(&index), &read),
+        );
+    }
+    let written = outputs.commit().map_err(|e| CliError::io(dir, &e))?;
+    ctx.warn(&format!(
+        "catalog: {} luminaires, {} failed, {written} files rewritten in {}",
+        sheets.len(),
+        failures.len(),
+        dir.display()
+    ));
+    if failures.is_empty() {
+        return Ok(ExitCode::SUCCESS);
+    }
+    for f in &failures {
+        eprintln!("{}", f.message);
+    }
+    Err(CliError::failed(format!(
+        "error: {} of {} inputs failed; the others are in the catalog",
+        failures.len(),
+        failures.len() + sheets.len()
+    )))
 }

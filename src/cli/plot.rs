@@ -1,18 +1,134 @@
-//! `candela plot`. (Being built.)
+//! `candela plot`: one luminaire's polar or cartesian diagram as SVG.
 
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use super::{CliError, Ctx};
+use crate::catalog::{default_planes, key_figures};
+use crate::photometry::Distribution;
+use crate::plot::{
+    Curves, DiagramTitle, PlanePair, PlotOptions, Scale, Unit, cartesian_svg, polar_svg,
+};
+use crate::util::{AtomicOutputs, write_atomic};
+
+/// Which diagram.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Kind {
+    /// Polar: nadir at the bottom, C0/C90 halves on the right.
+    Polar,
+    /// Intensity against gamma.
+    Cartesian,
+}
+
+/// The intensity unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum UnitArg {
+    /// Candela.
+    Cd,
+    /// Candela per 1000 lamp lumens (relative photometry only).
+    #[value(name = "cd/klm")]
+    CdPerKlm,
+}
 
 /// Arguments of `candela plot`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Inputs.
-    pub inputs: Vec<std::path::PathBuf>,
+    /// The luminaire: IES, LDT or a JSON dump.
+    pub input: PathBuf,
+    /// Where to write the SVG (`-` for stdout).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Polar or cartesian.
+    #[arg(long, value_enum, default_value_t = Kind::Polar)]
+    pub kind: Kind,
+    /// Plane pairs to draw, comma-separated (default C0-C180,C90-C270; only C0-C180 for a
+    /// rotationally symmetric luminaire).
+    #[arg(long)]
+    pub planes: Option<String>,
+    /// Intensity unit (default cd/klm for relative photometry, cd for absolute).
+    #[arg(long, value_enum)]
+    pub unit: Option<UnitArg>,
+    /// A fit (from `candela fit`) to draw as curves over the measured points.
+    #[arg(long)]
+    pub fit: Option<PathBuf>,
+    /// Write a make depfile naming every file read.
+    #[arg(long)]
+    pub depfile: Option<PathBuf>,
+}
+
+/// Read a distribution. TODO(merge): replaced by the common loader (cli/load.rs) when the
+/// readers land; until then only JSON dumps of a `Distribution` are read.
+pub(crate) fn load(path: &Path) -> Result<(Distribution, Vec<PathBuf>), CliError> {
+    let bytes = std::fs::read(path).map_err(|e| CliError::io(path, &e))?;
+    let d: Distribution = serde_json::from_slice(&bytes).map_err(|e| CliError::in_file(path, e))?;
+    Ok((d, vec![path.to_path_buf()]))
 }
 
 /// Run `candela plot`.
 pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
-    let _ = (args, ctx);
-    Err(CliError::failed("error: `candela plot` is not built yet"))
+    let _ = ctx;
+    let (dist, mut read) = load(&args.input)?;
+    let info = dist.luminaire();
+    let unit = args.unit.map(|u| match u {
+        UnitArg::Cd => Unit::Candela,
+        UnitArg::CdPerKlm => Unit::CandelaPerKlm,
+    });
+    let scale = Scale::for_luminaire(unit, info).map_err(|e| CliError::in_file(&args.input, e))?;
+    let planes = match &args.planes {
+        Some(s) => PlanePair::parse_list(s).map_err(|e| CliError::usage(e.to_string()))?,
+        None => default_planes(&dist),
+    };
+    if args.fit.is_some() {
+        // TODO(merge): read fit.json into a FittedDistribution once the fit branch lands.
+        return Err(CliError::usage(
+            "--fit needs the fit stage, which this build does not have yet",
+        ));
+    }
+    let figures = key_figures(&dist);
+    let name = if info.name.trim().is_empty() {
+        args.input
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    } else {
+        info.name.clone()
+    };
+    let opts = PlotOptions {
+        planes,
+        scale,
+        title: Some(DiagramTitle {
+            name,
+            flux_lm: figures.flux_lm,
+            max_cd: figures.max_cd,
+        }),
+        thumbnail: false,
+    };
+    let curves = Curves {
+        measured: &dist,
+        measured_gamma_deg: dist.gamma_deg(),
+        fit: None,
+    };
+    let svg = match args.kind {
+        Kind::Polar => polar_svg(&curves, &opts),
+        Kind::Cartesian => {
+            cartesian_svg(&curves, &opts).map_err(|e| CliError::in_file(&args.input, e))?
+        }
+    };
+    read.extend(args.fit.iter().cloned());
+    let mut outputs = AtomicOutputs::new();
+    if args.output.as_os_str() == "-" {
+        write_atomic(&args.output, svg.as_bytes()).map_err(|e| CliError::io(&args.output, &e))?;
+    } else {
+        outputs.add(&args.output, svg);
+    }
+    if let Some(dep) = &args.depfile {
+        outputs.add(
+            dep,
+            super::depfile::render(std::slice::from_ref(&args.output), &read),
+        );
+    }
+    outputs
+        .commit()
+        .map_err(|e| CliError::io(&args.output, &e))?;
+    Ok(ExitCode::SUCCESS)
 }

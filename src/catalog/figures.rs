@@ -1,0 +1,66 @@
+//! The key figures a datasheet shows, gathered from the photometry stage.
+
+use crate::photometry::{Distribution, LuminousShape};
+
+/// What a datasheet and the index show about a luminaire. `None` where the file does not
+/// say (no lamp flux for absolute photometry, no wattage) or a figure is undefined.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KeyFigures {
+    /// Luminaire flux, lm.
+    pub flux_lm: Option<f64>,
+    /// Rated lamp flux, lm (relative photometry only).
+    pub lamp_flux_lm: Option<f64>,
+    /// Light output ratio: luminaire flux over lamp flux, as a fraction.
+    pub lor: Option<f64>,
+    /// Maximum intensity, cd.
+    pub max_cd: f64,
+    /// Beam angle (50 % of maximum), degrees.
+    pub beam_angle_deg: Option<f64>,
+    /// Field angle (10 % of maximum), degrees.
+    pub field_angle_deg: Option<f64>,
+    /// CIE flux code (five numbers).
+    pub cie_flux_code: Option<String>,
+    /// Input power, W.
+    pub input_watts: Option<f64>,
+    /// Luminaire flux per input watt, lm/W.
+    pub efficacy_lm_per_w: Option<f64>,
+    /// Shape of the luminous opening (`point`, `rectangle`, ...).
+    pub shape: &'static str,
+    /// Luminous opening: length along C0, width along C90, height; metres.
+    pub size_m: (f64, f64, f64),
+}
+
+fn shape_name(s: &LuminousShape) -> &'static str {
+    match s {
+        LuminousShape::Point => "point",
+        LuminousShape::Rectangle { .. } => "rectangle",
+        LuminousShape::Box { .. } => "box",
+        LuminousShape::Ellipse { .. } => "ellipse",
+        LuminousShape::VerticalCylinder { .. } => "vertical cylinder",
+        LuminousShape::Ellipsoid { .. } => "ellipsoid",
+        LuminousShape::Other { .. } => "other",
+    }
+}
+
+/// The key figures of a distribution.
+pub fn key_figures(dist: &Distribution) -> KeyFigures {
+    let info = dist.luminaire();
+    let lamp_flux_lm = info.lamp_flux_lm.filter(|f| f.is_finite() && *f > 0.0);
+    let input_watts = info.input_watts.filter(|w| w.is_finite() && *w > 0.0);
+    // TODO(merge): flux, LOR, beam and field angles and the CIE flux code come from the
+    // photometry stage's metrics once that branch lands on main.
+    let flux_lm: Option<f64> = None;
+    KeyFigures {
+        flux_lm,
+        lamp_flux_lm,
+        lor: None,
+        max_cd: dist.max_stored_cd(),
+        beam_angle_deg: None,
+        field_angle_deg: None,
+        cie_flux_code: None,
+        input_watts,
+        efficacy_lm_per_w: flux_lm.zip(input_watts).map(|(f, w)| f / w),
+        shape: shape_name(&info.luminous_shape),
+        size_m: info.luminous_shape.extent_m(),
+    }
+}

@@ -1,0 +1,225 @@
+//! The datasheet pages and the index, as self-contained HTML (inline CSS and SVG, no
+//! scripts, no external resources), so they open from disk with nothing else around.
+
+use std::fmt::Write;
+
+use super::table::{show, symmetry_name};
+use super::{Failure, Sheet};
+use crate::plot::{FONT_FAMILY, escape};
+use crate::util::fixed;
+
+const STYLE: &str = "body{margin:1.5em auto;max-width:72em;padding:0 1em;color:#222;\
+font-family:FONTS}\
+h1{font-size:1.5em;margin:.2em 0}h2{font-size:1.15em;margin-top:1.5em}\
+nav{font-size:.9em}.sub{color:#555;margin-top:0}\
+table{border-collapse:collapse}th,td{padding:.25em .6em;border-bottom:1px solid #ddd;\
+text-align:left;vertical-align:middle}th{background:#f4f4f4}\
+td.num{text-align:right;white-space:nowrap}\
+.diagrams{display:flex;flex-wrap:wrap;gap:1em}figure{margin:0}\
+figcaption{font-size:.85em;color:#555}svg{max-width:100%;height:auto}\
+pre,.kw td{white-space:pre-wrap;margin:0}.errors td{color:#a00}";
+
+fn head(out: &mut String, title: &str) {
+    let _ = write!(
+        out,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
+         <link rel=\"icon\" href=\"data:,\">\n<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n",
+        escape(title),
+        STYLE.replace("FONTS", FONT_FAMILY)
+    );
+}
+
+/// An SVG to inline in HTML: without an XML declaration, if a backend wrote one.
+fn inline_svg(svg: &str) -> &str {
+    let s = svg.trim_start();
+    if s.starts_with("<?xml") {
+        s.find("?>").map(|i| s[i + 2..].trim_start()).unwrap_or(s)
+    } else {
+        s
+    }
+}
+
+fn row(out: &mut String, label: &str, value: &str) {
+    let _ = writeln!(
+        out,
+        "<tr><th>{}</th><td>{}</td></tr>",
+        escape(label),
+        escape(value)
+    );
+}
+
+fn beam_field(s: &Sheet) -> String {
+    let f = &s.figures;
+    match (f.beam_angle_deg, f.field_angle_deg) {
+        (None, None) => "\u{2013}".into(),
+        (b, fl) => format!("{} / {}", show(b, 1, "\u{b0}"), show(fl, 1, "\u{b0}")),
+    }
+}
+
+/// The datasheet of one luminaire (`<page>.html`).
+pub fn datasheet_html(s: &Sheet) -> String {
+    let f = &s.figures;
+    let name = s.name();
+    let mut out = String::new();
+    head(&mut out, &format!("{name}: datasheet"));
+    let _ = writeln!(
+        out,
+        "<nav><a href=\"index.html\">Catalog</a> \u{b7} <a href=\"{}.json\">JSON summary</a></nav>",
+        s.page
+    );
+    let _ = writeln!(out, "<h1>{}</h1>", escape(&name));
+    let sub: Vec<&str> = [
+        s.info.manufacturer.as_str(),
+        s.info.catalog_number.as_str(),
+        s.source.as_str(),
+    ]
+    .into_iter()
+    .filter(|x| !x.trim().is_empty())
+    .collect();
+    let _ = writeln!(
+        out,
+        "<p class=\"sub\">{}</p>",
+        escape(&sub.join(" \u{b7} "))
+    );
+    out.push_str("<section class=\"diagrams\">\n<figure class=\"polar\">\n");
+    out.push_str(inline_svg(&s.polar_svg));
+    out.push_str("<figcaption>Polar intensity diagram</figcaption>\n</figure>\n");
+    out.push_str("<figure class=\"cartesian\">\n");
+    out.push_str(inline_svg(&s.cartesian_svg));
+    out.push_str("<figcaption>Intensity against gamma</figcaption>\n</figure>\n</section>\n");
+
+    out.push_str("<h2>Key figures</h2>\n<table class=\"figures\">\n");
+    row(&mut out, "Luminaire flux", &show(f.flux_lm, 0, "lm"));
+    row(
+        &mut out,
+        "Light output ratio",
+        &show(f.lor.map(|x| x * 100.0), 1, "%"),
+    );
+    row(
+        &mut out,
+        "Maximum intensity",
+        &show(Some(f.max_cd), 1, "cd"),
+    );
+    row(
+        &mut out,
+        "Beam angle (50 %)",
+        &show(f.beam_angle_deg, 1, "\u{b0}"),
+    );
+    row(
+        &mut out,
+        "Field angle (10 %)",
+        &show(f.field_angle_deg, 1, "\u{b0}"),
+    );
+    row(
+        &mut out,
+        "CIE flux code",
+        f.cie_flux_code.as_deref().unwrap_or("\u{2013}"),
+    );
+    row(&mut out, "Input power", &show(f.input_watts, 1, "W"));
+    row(&mut out, "Efficacy", &show(f.efficacy_lm_per_w, 1, "lm/W"));
+    row(&mut out, "Symmetry", &symmetry_name(s));
+    let format = format!("{} {}", s.info.source.format, s.info.source.version);
+    row(&mut out, "File format", format.trim());
+    out.push_str("</table>\n");
+
+    out.push_str("<h2>Lamps</h2>\n<table class=\"lamps\">\n");
+    row(&mut out, "Number of lamps", &fixed(s.info.lamp_count, 0));
+    let lamp = if s.info.lamp.trim().is_empty() {
+        "\u{2013}"
+    } else {
+        s.info.lamp.as_str()
+    };
+    row(&mut out, "Lamp", lamp);
+    row(&mut out, "Rated lamp flux", &show(f.lamp_flux_lm, 0, "lm"));
+    out.push_str("</table>\n");
+
+    let (l, w, h) = f.size_m;
+    out.push_str("<h2>Luminous opening</h2>\n<table class=\"dimensions\">\n");
+    row(&mut out, "Shape", f.shape);
+    row(&mut out, "Length (along C0)", &show(Some(l), 3, "m"));
+    row(&mut out, "Width (along C90)", &show(Some(w), 3, "m"));
+    row(&mut out, "Height", &show(Some(h), 3, "m"));
+    out.push_str("</table>\n");
+
+    if !s.info.keywords.is_empty() {
+        out.push_str("<h2>Keywords</h2>\n<table class=\"kw\">\n");
+        for (k, v) in &s.info.keywords {
+            row(&mut out, k, v);
+        }
+        out.push_str("</table>\n");
+    }
+    out.push_str("</body>\n</html>\n");
+    out
+}
+
+/// index.html: one row per luminaire (small diagram, key figures, link to its page), then
+/// the files that failed.
+pub fn index_html(sheets: &[Sheet], failures: &[Failure]) -> String {
+    let mut out = String::new();
+    head(&mut out, "Luminaire catalog");
+    out.push_str("<h1>Luminaire catalog</h1>\n");
+    let _ = writeln!(
+        out,
+        "<p class=\"sub\">{} luminaires{}. Figures as a table: <a href=\"catalog.csv\">catalog.csv</a>.</p>",
+        sheets.len(),
+        if failures.is_empty() {
+            String::new()
+        } else {
+            format!(
+                ", {} <a href=\"#errors\">file{} failed</a>",
+                failures.len(),
+                if failures.len() == 1 { "" } else { "s" }
+            )
+        }
+    );
+    out.push_str(
+        "<table class=\"catalog\">\n<thead><tr><th>Diagram</th><th>Luminaire</th>\
+         <th>Manufacturer</th><th>Flux</th><th>LOR</th><th>Max intensity</th>\
+         <th>Beam / field</th><th>CIE flux code</th><th>Power</th><th>Efficacy</th>\
+         <th>File</th></tr></thead>\n<tbody>\n",
+    );
+    for s in sheets {
+        let f = &s.figures;
+        let _ = write!(
+            out,
+            "<tr class=\"luminaire\"><td>{}</td><td><a href=\"{}.html\">{}</a></td><td>{}</td>",
+            inline_svg(&s.thumbnail_svg).trim_end(),
+            s.page,
+            escape(&s.name()),
+            escape(&s.info.manufacturer)
+        );
+        let cells = [
+            show(f.flux_lm, 0, "lm"),
+            show(f.lor.map(|x| x * 100.0), 1, "%"),
+            show(Some(f.max_cd), 0, "cd"),
+            beam_field(s),
+            f.cie_flux_code.clone().unwrap_or_else(|| "\u{2013}".into()),
+            show(f.input_watts, 1, "W"),
+            show(f.efficacy_lm_per_w, 1, "lm/W"),
+        ];
+        for c in cells {
+            let _ = write!(out, "<td class=\"num\">{}</td>", escape(&c));
+        }
+        let _ = writeln!(out, "<td>{}</td></tr>", escape(&s.source));
+    }
+    out.push_str("</tbody>\n</table>\n");
+    if !failures.is_empty() {
+        let _ = writeln!(
+            out,
+            "<section id=\"errors\">\n<h2>Files that failed ({})</h2>\n<table class=\"errors\">",
+            failures.len()
+        );
+        for fail in failures {
+            let _ = writeln!(
+                out,
+                "<tr class=\"failure\"><td>{}</td><td><pre>{}</pre></td></tr>",
+                escape(&fail.source),
+                escape(&fail.message)
+            );
+        }
+        out.push_str("</table>\n</section>\n");
+    }
+    out.push_str("</body>\n</html>\n");
+    out
+}
