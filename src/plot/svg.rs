@@ -60,6 +60,14 @@ impl Anchor {
     }
 }
 
+/// Text with control characters (not allowed in XML, even escaped) replaced by spaces,
+/// for backends that escape markup but not those.
+pub fn clean_text(s: &str) -> String {
+    s.chars()
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect()
+}
+
 /// How a line is stroked.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Stroke {

@@ -1,0 +1,328 @@
+//! Diagrams: well-formed SVG, deterministic bytes, and geometry checked on the pixels
+//! resvg renders (the curve of an isotropic source is a circle of the expected radius;
+//! each half-plane lies on its documented side).
+
+use candela::photometry::{Distribution, IntensityModel, LuminaireInfo, Symmetry};
+use candela::plot::{
+    Curves, DiagramTitle, PlanePair, PlotOptions, Scale, Unit, cartesian_svg, polar_layout,
+    polar_svg,
+};
+use resvg::{tiny_skia, usvg};
+
+/// Parse as XML (roxmltree, strict about well-formedness) and return the root's name.
+pub fn well_formed(svg: &str) -> String {
+    let doc = usvg::roxmltree::Document::parse(svg)
+        .unwrap_or_else(|e| panic!("not well-formed XML: {e}\n{svg}"));
+    doc.root_element().tag_name().name().to_string()
+}
+
+/// Render at natural size (one SVG unit = one pixel). No fonts are loaded: labels draw
+/// nothing, which keeps them out of the colour measurements.
+pub fn render(svg: &str) -> tiny_skia::Pixmap {
+    let tree = usvg::Tree::from_str(svg, &usvg::Options::default()).expect("usvg parses");
+    let size = tree.size().to_int_size();
+    let mut pix = tiny_skia::Pixmap::new(size.width(), size.height()).unwrap();
+    resvg::render(&tree, tiny_skia::Transform::identity(), &mut pix.as_mut());
+    pix
+}
+
+/// How much of a pixel is the orange of the first plane pair (#d55e00): 1 for the pure
+/// colour, 0 for white or any grey (red minus blue separates it from both).
+fn orange(p: tiny_skia::PremultipliedColorU8) -> f64 {
+    ((p.red() as f64 - p.blue() as f64) / 213.0).clamp(0.0, 1.0)
+}
+
+/// How much of a pixel is the blue of the second pair (#0072b2).
+fn blue(p: tiny_skia::PremultipliedColorU8) -> f64 {
+    ((p.blue() as f64 - p.red() as f64) / 178.0).clamp(0.0, 1.0)
+}
+
+/// Pixels with weight > 0 as (x, y, weight), pixel centres.
+fn colored(
+    pix: &tiny_skia::Pixmap,
+    f: fn(tiny_skia::PremultipliedColorU8) -> f64,
+) -> Vec<(f64, f64, f64)> {
+    let w = pix.width() as usize;
+    pix.pixels()
+        .iter()
+        .enumerate()
+        .filter_map(|(i, p)| {
+            let a = f(*p);
+            (a > 0.05).then(|| ((i % w) as f64 + 0.5, (i / w) as f64 + 0.5, a))
+        })
+        .collect()
+}
+
+fn dist(c: Vec<f64>, g: Vec<f64>, cd: Vec<f64>, s: Symmetry, flux: Option<f64>) -> Distribution {
+    let mut info = LuminaireInfo::named("test luminaire");
+    info.lamp_flux_lm = flux;
+    Distribution::new(c, g, cd, s, info).unwrap()
+}
+
+fn isotropic(cd: f64) -> Distribution {
+    let g: Vec<f64> = (0..=36).map(|k| k as f64 * 5.0).collect();
+    let n = g.len();
+    dist(vec![0.0], g, vec![cd; n], Symmetry::Rotational, None)
+}
+
+/// C0 1000 cd, C90 600, C180 200, C270 100, constant to gamma 60 and dark from 90.
+fn asymmetric() -> Distribution {
+    let g = vec![0.0, 30.0, 60.0, 90.0];
+    let row = |v: f64| vec![v, v, v, 0.0];
+    let cd = [row(1000.0), row(600.0), row(200.0), row(100.0)].concat();
+    dist(vec![0.0, 90.0, 180.0, 270.0], g, cd, Symmetry::None, None)
+}
+
+fn options(d: &Distribution, planes: Vec<PlanePair>) -> PlotOptions {
+    let mut o = PlotOptions::for_luminaire(d.luminaire());
+    o.planes = planes;
+    o
+}
+
+fn curves(d: &Distribution) -> Curves<'_> {
+    Curves {
+        measured: d,
+        measured_gamma_deg: d.gamma_deg(),
+        fit: None,
+    }
+}
+
+#[test]
+fn isotropic_curve_is_a_circle_of_the_expected_radius() {
+    let d = isotropic(730.0);
+    let opts = options(&d, vec![PlanePair::C0_C180]);
+    let c = curves(&d);
+    let lay = polar_layout(&c, &opts);
+    // 730 cd on rings of 200: the outer ring is 800 cd.
+    assert_eq!(lay.ticks.top(), 800.0);
+    assert_eq!(lay.range_deg, 180.0, "an isotropic source has up-light");
+    let expected = 730.0 / 800.0 * lay.radius_px;
+    let svg = polar_svg(&c, &opts);
+    assert_eq!(well_formed(&svg), "svg");
+    let pix = render(&svg);
+    // Inside the outer ring plus a margin: the legend below holds the same colour.
+    let px: Vec<_> = colored(&pix, orange)
+        .into_iter()
+        .filter(|(x, y, _)| (x - lay.cx).hypot(y - lay.cy) < lay.radius_px + 10.0)
+        .collect();
+    assert!(px.len() > 500, "the curve is drawn: {} px", px.len());
+    // Weighted mean distance from the centre, in 24 sectors of 15 degrees around the
+    // circle (the ends at the zenith, where the path starts and stops, included).
+    for k in 0..24 {
+        let mid = (k as f64 * 15.0).to_radians();
+        let (mut sw, mut sr) = (0.0, 0.0);
+        for &(x, y, w) in &px {
+            let a = (y - lay.cy).atan2(x - lay.cx);
+            let diff = (a - mid + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI;
+            if diff.abs() < 3f64.to_radians() {
+                sw += w;
+                sr += w * ((x - lay.cx).powi(2) + (y - lay.cy).powi(2)).sqrt();
+            }
+        }
+        assert!(sw > 3.0, "sector {k} has curve pixels");
+        let r = sr / sw;
+        assert!(
+            (r - expected).abs() < 1.0,
+            "sector at {} deg: radius {r:.2} px, expected {expected:.2}",
+            k * 15
+        );
+    }
+}
+
+#[test]
+fn half_planes_lie_on_their_documented_sides() {
+    let d = asymmetric();
+    let opts = options(&d, vec![PlanePair::C0_C180, PlanePair::C90_C270]);
+    let c = curves(&d);
+    let lay = polar_layout(&c, &opts);
+    assert_eq!(lay.range_deg, 90.0, "no up-light: lower half only");
+    assert_eq!(lay.ticks.top(), 1000.0);
+    let svg = polar_svg(&c, &opts);
+    well_formed(&svg);
+    let pix = render(&svg);
+    // The farthest curve pixel on each side, from the centre: C0 (1000 cd) right and
+    // C180 (200) left for the solid orange curve; C90 (600) right, C270 (100) left for the
+    // dashed blue one.
+    let reach = |f: fn(tiny_skia::PremultipliedColorU8) -> f64, right: bool| -> f64 {
+        colored(&pix, f)
+            .iter()
+            .filter(|(x, _, w)| {
+                *w > 0.5
+                    && if right {
+                        *x > lay.cx + 3.0
+                    } else {
+                        *x < lay.cx - 3.0
+                    }
+            })
+            .map(|(x, y, _)| (x - lay.cx).hypot(y - lay.cy))
+            // The legend, below the diagram, holds the same colours.
+            .filter(|d| *d < lay.radius_px + 10.0)
+            .fold(0.0, f64::max)
+    };
+    let r = lay.radius_px;
+    let near = |got: f64, cd: f64| (got - cd / 1000.0 * r).abs() < 2.5;
+    let (o_right, o_left) = (reach(orange, true), reach(orange, false));
+    let (b_right, b_left) = (reach(blue, true), reach(blue, false));
+    assert!(near(o_right, 1000.0), "C0 on the right: {o_right:.1} px");
+    assert!(near(o_left, 200.0), "C180 on the left: {o_left:.1} px");
+    assert!(near(b_right, 600.0), "C90 on the right: {b_right:.1} px");
+    assert!(near(b_left, 100.0), "C270 on the left: {b_left:.1} px");
+    // Downwards: nothing of the curves above the horizontal.
+    let above = colored(&pix, orange)
+        .iter()
+        .chain(colored(&pix, blue).iter())
+        .filter(|(_, y, w)| *w > 0.5 && *y < lay.cy - 3.0)
+        .count();
+    assert_eq!(above, 0, "curve pixels above the horizontal");
+}
+
+#[test]
+fn svgs_are_well_formed_and_deterministic() {
+    let mut d = asymmetric();
+    d.luminaire_mut().name = "Spot <\"A&B\"> \u{e9}t\u{e9} \u{1}".into();
+    d.luminaire_mut().lamp_flux_lm = Some(2000.0);
+    let mut opts = options(&d, vec![PlanePair::C0_C180, PlanePair::C90_C270]);
+    opts.title = Some(DiagramTitle {
+        name: d.luminaire().name.clone(),
+        flux_lm: Some(1234.6),
+        max_cd: 1000.0,
+    });
+    let c = curves(&d);
+    for thumbnail in [false, true] {
+        opts.thumbnail = thumbnail;
+        let polar = polar_svg(&c, &opts);
+        let cart = cartesian_svg(&c, &opts).unwrap();
+        assert_eq!(well_formed(&polar), "svg");
+        assert_eq!(well_formed(&cart), "svg");
+        assert_eq!(polar, polar_svg(&c, &opts));
+        assert_eq!(cart, cartesian_svg(&c, &opts).unwrap());
+        // Text names a font list, never a bare generic family.
+        assert!(polar.contains("font-family=\"DejaVu Sans, Liberation Sans, Arial"));
+        assert!(!cart.contains("font-family=\"sans-serif\""));
+        assert!(!polar.contains("-0.00"), "negative zero in coordinates");
+    }
+    opts.thumbnail = false;
+    let polar = polar_svg(&c, &opts);
+    // Relative photometry defaults to cd/klm: 1000 cd at 2000 lm is 500 cd/klm.
+    assert!(polar.contains(">cd/klm</text>"));
+    assert!(
+        polar.contains(">1235 lm, max 1000 cd</text>"),
+        "title figures"
+    );
+    assert!(polar.contains(">C90-C270</text>"), "legend");
+    assert_eq!(polar_layout(&c, &opts).ticks.top(), 500.0);
+    let cart = cartesian_svg(&c, &opts).unwrap();
+    assert!(cart.contains("intensity (cd/klm)"));
+}
+
+/// A model standing in for a fit: the measured curve scaled by 0.9, so the curve and the
+/// markers are told apart.
+struct Scaled<'a>(&'a Distribution, f64);
+
+impl IntensityModel for Scaled<'_> {
+    fn intensity_cd(&self, c_deg: f64, gamma_deg: f64) -> f64 {
+        self.0.intensity_cd(c_deg, gamma_deg) * self.1
+    }
+    fn info(&self) -> &LuminaireInfo {
+        self.0.luminaire()
+    }
+}
+
+#[test]
+fn a_fit_is_a_curve_over_markers_at_the_measured_angles() {
+    let d = isotropic(730.0);
+    let fit = Scaled(&d, 0.9);
+    let opts = options(&d, vec![PlanePair::C0_C180]);
+    let c = Curves {
+        measured: &d,
+        measured_gamma_deg: d.gamma_deg(),
+        fit: Some(&fit),
+    };
+    let svg = polar_svg(&c, &opts);
+    well_formed(&svg);
+    // One marker per measured angle on each half, plus the legend's.
+    let markers = svg.matches("r=\"2.20\" fill=").count();
+    assert_eq!(markers, 2 * d.gamma_deg().len());
+    assert!(svg.contains(">fit</text>") && svg.contains(">measured</text>"));
+    let lay = polar_layout(&c, &opts);
+    let pix = render(&svg);
+    // The curve (the fit) is at 0.9 of the measured radius, below the nadir.
+    let expected = 0.9 * 730.0 / 800.0 * lay.radius_px;
+    let below: Vec<_> = colored(&pix, orange)
+        .into_iter()
+        .filter(|(x, y, _)| (x - lay.cx).abs() < 0.6 && *y > lay.cy)
+        .collect();
+    let fit_px: Vec<_> = below
+        .iter()
+        .filter(|p| p.1 - lay.cy < expected + 3.0)
+        .collect();
+    let (sw, sy) = fit_px
+        .iter()
+        .fold((0.0, 0.0), |(a, b), p| (a + p.2, b + p.2 * p.1));
+    assert!(
+        (sy / sw - lay.cy - expected).abs() < 1.0,
+        "fit curve at nadir"
+    );
+    let cart = cartesian_svg(&c, &opts).unwrap();
+    well_formed(&cart);
+    assert!(cart.matches("<circle").count() >= 2 * d.gamma_deg().len());
+}
+
+#[test]
+fn unit_and_planes_are_checked() {
+    let d = isotropic(100.0);
+    assert!(Scale::for_luminaire(Some(Unit::CandelaPerKlm), d.luminaire()).is_err());
+    assert!(PlanePair::parse_list("C0-C180,C45-C225").is_ok());
+    assert!(PlanePair::parse_list("C0-C90").is_err());
+}
+
+#[test]
+fn cli_plot_writes_the_same_bytes_and_a_depfile() {
+    let dir = crate::util::test_dir("plot_cli");
+    let d = asymmetric();
+    let input = dir.join("lum.json");
+    std::fs::write(&input, serde_json::to_string(&d).unwrap()).unwrap();
+    for kind in ["polar", "cartesian"] {
+        let out = format!("{kind}.svg");
+        let args = [
+            "plot",
+            "lum.json",
+            "-o",
+            &out,
+            "--kind",
+            kind,
+            "--depfile",
+            "p.d",
+        ];
+        let run = crate::util::candela_in(&dir, &args);
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let first = std::fs::read(dir.join(&out)).unwrap();
+        well_formed(std::str::from_utf8(&first).unwrap());
+        let run = crate::util::candela_in(&dir, &args);
+        assert!(run.status.success());
+        assert_eq!(first, std::fs::read(dir.join(&out)).unwrap());
+        let dep = std::fs::read_to_string(dir.join("p.d")).unwrap();
+        assert!(
+            dep.starts_with(&format!("{out}: \\\n  lum.json\n")),
+            "{dep}"
+        );
+    }
+    // Absolute photometry has no cd/klm: a clear error, exit 1, nothing written.
+    let run = crate::util::candela_in(
+        &dir,
+        &["plot", "lum.json", "-o", "x.svg", "--unit", "cd/klm"],
+    );
+    assert_eq!(run.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&run.stderr).contains("absolute photometry"));
+    assert!(!dir.join("x.svg").exists());
+    let run = crate::util::candela_in(
+        &dir,
+        &["plot", "lum.json", "-o", "x.svg", "--planes", "C0-C90"],
+    );
+    assert_eq!(run.status.code(), Some(2));
+}
