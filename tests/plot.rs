@@ -326,3 +326,27 @@ fn cli_plot_writes_the_same_bytes_and_a_depfile() {
     );
     assert_eq!(run.status.code(), Some(2));
 }
+
+#[test]
+fn the_upper_half_is_drawn_only_when_there_is_up_light() {
+    let g: Vec<f64> = (0..=18).map(|k| k as f64 * 10.0).collect();
+    // cos(90 deg) is 6e-17, not zero: that is no up-light.
+    let down: Vec<f64> = g
+        .iter()
+        .map(|x| 1000.0 * x.to_radians().cos().max(0.0))
+        .collect();
+    let mut up = down.clone();
+    up[17] = 0.5; // 0.5 cd at gamma 170
+    for (cd, range) in [(down, 90.0), (up, 180.0)] {
+        let d = dist(vec![0.0], g.clone(), cd, Symmetry::Rotational, None);
+        let opts = options(&d, vec![PlanePair::C0_C180]);
+        let lay = polar_layout(&curves(&d), &opts);
+        assert_eq!(lay.range_deg, range);
+        let cart = cartesian_svg(&curves(&d), &opts).unwrap();
+        assert_eq!(
+            cart.contains("\n-180\n"),
+            range > 90.0,
+            "cartesian gamma axis"
+        );
+    }
+}

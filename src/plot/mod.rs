@@ -228,26 +228,34 @@ pub(crate) fn plane_dash(k: usize) -> &'static [f64] {
 }
 
 /// Whether any direction above the horizontal has intensity, so the diagram needs the
-/// full 0..180 range. Looks along the drawn planes and every 15 degrees of C.
+/// full 0..180 range. Looks along the drawn planes and every 15 degrees of C. "Any" means
+/// more than a millionth of the maximum: interpolating towards a zero written as
+/// `cos(90 deg)` (6e-17) is not up-light.
 pub(crate) fn has_uplight(curves: &Curves, planes: &[PlanePair]) -> bool {
     let mut cs: Vec<f64> = (0..24).map(|k| k as f64 * 15.0).collect();
     for p in planes {
         cs.push(p.c_deg);
         cs.push(p.c_deg + 180.0);
     }
-    let mut gammas: Vec<f64> = curves
-        .measured_gamma_deg
-        .iter()
-        .copied()
-        .filter(|g| *g > 90.0)
-        .collect();
-    gammas.extend((91..=180).map(f64::from));
+    let mut gammas: Vec<f64> = curves.measured_gamma_deg.to_vec();
+    gammas.extend((0..=180).map(f64::from));
     let models: Vec<&dyn IntensityModel> =
         std::iter::once(curves.measured).chain(curves.fit).collect();
-    models.iter().any(|m| {
-        cs.iter()
-            .any(|&c| gammas.iter().any(|&g| m.intensity_cd(c, g) > 0.0))
-    })
+    let (mut max, mut up) = (0.0f64, 0.0f64);
+    for m in &models {
+        for &c in &cs {
+            for &g in &gammas {
+                let v = m.intensity_cd(c, g);
+                if v.is_finite() {
+                    max = max.max(v);
+                    if g > 90.0 {
+                        up = up.max(v);
+                    }
+                }
+            }
+        }
+    }
+    up > 1e-6 * max
 }
 
 /// Gamma angles at which a curve is evaluated: every degree up to `range_deg`, plus the

@@ -1,0 +1,318 @@
+//! Catalogs end to end: pages, index, CSV and JSON for several inputs and a broken one;
+//! the same bytes at any thread count; a rerun rewrites nothing; the pages open in
+//! headless Chromium without console errors and their links resolve.
+
+use std::collections::BTreeMap;
+use std::os::unix::fs::MetadataExt;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use candela::photometry::{Distribution, LuminaireInfo, Symmetry};
+
+use crate::util::{candela_in, test_dir};
+
+/// Three luminaires (rotational relative, asymmetric absolute, and one in a subfolder
+/// with the same file name as another) and a file that does not parse.
+fn write_inputs(dir: &Path) -> Vec<String> {
+    let g: Vec<f64> = (0..=18).map(|k| k as f64 * 10.0).collect();
+    let mk = |name: &str, planes: Vec<f64>, sym: Symmetry, flux: Option<f64>, scale: f64| {
+        let mut info = LuminaireInfo::named(name);
+        info.lamp_flux_lm = flux;
+        info.input_watts = Some(24.0);
+        info.manufacturer = "ACME & Sons".into();
+        info.keywords = vec![
+            ("TEST".into(), "T-1".into()),
+            ("LAMP".into(), "LED <3000 K>".into()),
+        ];
+        let n = planes.len();
+        let cd: Vec<f64> = (0..n)
+            .flat_map(|p| {
+                g.iter()
+                    .map(move |gg| scale * (1.0 + p as f64) * gg.to_radians().cos().max(0.0))
+            })
+            .collect();
+        let d = Distribution::new(planes, g.clone(), cd, sym, info).unwrap();
+        serde_json::to_string(&d).unwrap()
+    };
+    std::fs::create_dir_all(dir.join("in/sub")).unwrap();
+    let files = [
+        (
+            "in/downlight.json",
+            mk(
+                "Downlight",
+                vec![0.0],
+                Symmetry::Rotational,
+                Some(1000.0),
+                300.0,
+            ),
+        ),
+        (
+            "in/wallwasher.json",
+            mk(
+                "Wallwasher",
+                vec![0.0, 90.0, 180.0, 270.0],
+                Symmetry::None,
+                None,
+                500.0,
+            ),
+        ),
+        (
+            "in/sub/downlight.json",
+            mk(
+                "Downlight 2",
+                vec![0.0, 90.0],
+                Symmetry::Quadrant,
+                Some(2000.0),
+                800.0,
+            ),
+        ),
+        ("in/broken.json", "{\"c_deg\": [0.0],\n  oops".to_string()),
+    ];
+    for (p, text) in &files {
+        std::fs::write(dir.join(p), text).unwrap();
+    }
+    files.iter().map(|(p, _)| p.to_string()).collect()
+}
+
+/// Every file under `dir`, relative path -> bytes.
+fn snapshot(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    let mut out = BTreeMap::new();
+    for e in std::fs::read_dir(dir).unwrap() {
+        let p = e.unwrap().path();
+        out.insert(
+            p.file_name().unwrap().to_string_lossy().into_owned(),
+            std::fs::read(&p).unwrap(),
+        );
+    }
+    out
+}
+
+fn run_catalog(dir: &Path, inputs: &[String], out: &str, threads: &str) -> std::process::Output {
+    let mut args = vec!["catalog"];
+    args.extend(inputs.iter().map(String::as_str));
+    args.extend(["-o", out, "--threads", threads]);
+    candela_in(dir, &args)
+}
+
+/// The `href`s of a page, in order.
+fn hrefs(html: &str) -> Vec<String> {
+    html.split("href=\"")
+        .skip(1)
+        .map(|s| s[..s.find('"').unwrap()].to_string())
+        .collect()
+}
+
+#[test]
+fn catalog_builds_pages_index_csv_and_an_errors_section() {
+    let dir = test_dir("catalog_build");
+    let inputs = write_inputs(&dir);
+    let run = run_catalog(&dir, &inputs, "out", "2");
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(1), "one input failed: {stderr}");
+    assert!(stderr.contains("in/broken.json"), "{stderr}");
+    let files = snapshot(&dir.join("out"));
+    let names: Vec<&str> = files.keys().map(String::as_str).collect();
+    assert_eq!(
+        names,
+        [
+            "catalog.csv",
+            "downlight-2.html",
+            "downlight-2.json",
+            "downlight.html",
+            "downlight.json",
+            "index.html",
+            "wallwasher.html",
+            "wallwasher.json"
+        ]
+    );
+    let index = String::from_utf8(files["index.html"].clone()).unwrap();
+    assert_eq!(index.matches("<tr class=\"luminaire\">").count(), 3);
+    assert_eq!(index.matches("<tr class=\"failure\">").count(), 1);
+    assert!(index.contains("<td>in/broken.json</td>"));
+    // Sorted by the shown name: in/downlight, in/sub/downlight, in/wallwasher.
+    let links: Vec<String> = hrefs(&index)
+        .into_iter()
+        .filter(|h| h.ends_with(".html"))
+        .collect();
+    assert_eq!(
+        links,
+        ["downlight.html", "downlight-2.html", "wallwasher.html"]
+    );
+    assert!(index.contains("ACME &amp; Sons"));
+    let csv = String::from_utf8(files["catalog.csv"].clone()).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        lines.len(),
+        5,
+        "header, three luminaires, one failure: {csv}"
+    );
+    assert!(lines[0].starts_with("page,source,name,"));
+    assert!(lines[1].starts_with("downlight,in/downlight.json,Downlight,ACME & Sons,"));
+    assert!(lines[4].starts_with(",in/broken.json,"));
+    // Max intensity: 300 cd at nadir for the first; 4 x 500 for the asymmetric one.
+    assert!(lines[1].contains(",300.0,"), "{}", lines[1]);
+    assert!(lines[3].contains(",2000.0,"), "{}", lines[3]);
+    let json: serde_json::Value = serde_json::from_slice(&files["wallwasher.json"]).unwrap();
+    assert_eq!(json["candela_artifact"], "catalog_summary");
+    assert_eq!(json["max_cd"], 2000.0);
+    assert_eq!(json["keywords"][1][1], "LED <3000 K>");
+    let sheet = String::from_utf8(files["wallwasher.html"].clone()).unwrap();
+    assert_eq!(
+        sheet.matches("<svg").count(),
+        2,
+        "polar and cartesian inline"
+    );
+    assert!(sheet.contains("<td>LED &lt;3000 K&gt;</td>"));
+    // No absolute paths anywhere: the folder can move.
+    let abs = dir.to_string_lossy().into_owned();
+    for (name, bytes) in &files {
+        assert!(
+            !String::from_utf8_lossy(bytes).contains(&abs),
+            "{name} holds {abs}"
+        );
+    }
+}
+
+fn inodes(dir: &Path) -> BTreeMap<String, u64> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| {
+            let e = e.unwrap();
+            (
+                e.file_name().to_string_lossy().into_owned(),
+                e.metadata().unwrap().ino(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn same_bytes_at_any_thread_count_and_a_rerun_rewrites_nothing() {
+    let dir = test_dir("catalog_determinism");
+    let inputs = write_inputs(&dir);
+    run_catalog(&dir, &inputs, "one", "1");
+    run_catalog(&dir, &inputs, "two", "2");
+    let one = snapshot(&dir.join("one"));
+    assert_eq!(one, snapshot(&dir.join("two")));
+    // Every write is a rename of a new file, so an unchanged inode means not rewritten.
+    let before = inodes(&dir.join("one"));
+    let rerun = run_catalog(&dir, &inputs, "one", "2");
+    assert!(String::from_utf8_lossy(&rerun.stderr).contains("0 files rewritten"));
+    assert_eq!(before, inodes(&dir.join("one")));
+    // Change one input: only its page, its summary, the index and the CSV change.
+    let text = std::fs::read_to_string(dir.join("in/wallwasher.json")).unwrap();
+    std::fs::write(
+        dir.join("in/wallwasher.json"),
+        text.replace("Wallwasher", "Wall washer"),
+    )
+    .unwrap();
+    run_catalog(&dir, &inputs, "one", "2");
+    let after = inodes(&dir.join("one"));
+    let changed: Vec<&String> = after.keys().filter(|k| before[*k] != after[*k]).collect();
+    assert_eq!(
+        changed,
+        [
+            "catalog.csv",
+            "index.html",
+            "wallwasher.html",
+            "wallwasher.json"
+        ]
+    );
+}
+
+fn chromium() -> Option<PathBuf> {
+    let p = PathBuf::from("/usr/bin/chromium");
+    if p.exists() {
+        return Some(p);
+    }
+    // .ci/run installs it; skipping is allowed only when asked for.
+    if std::env::var_os("CANDELA_NO_CHROMIUM").is_some() {
+        return None;
+    }
+    panic!("headless Chromium is needed: apt-get install chromium (or CANDELA_NO_CHROMIUM=1)");
+}
+
+/// Open a page in headless Chromium: (the DOM after loading, console messages).
+fn open_in_chromium(exe: &Path, page: &Path, profile: &Path) -> (String, Vec<String>) {
+    let _ = std::fs::remove_dir_all(profile);
+    std::fs::create_dir_all(profile).unwrap();
+    let out = Command::new(exe)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--enable-logging=stderr",
+            "--v=0",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .arg("--dump-dom")
+        .arg(format!("file://{}", page.display()))
+        .output()
+        .expect("run chromium");
+    assert!(
+        out.status.success(),
+        "chromium failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let console = String::from_utf8_lossy(&out.stderr)
+        .lines()
+        .filter(|l| l.contains(":CONSOLE"))
+        .map(str::to_string)
+        .collect();
+    (String::from_utf8_lossy(&out.stdout).into_owned(), console)
+}
+
+#[test]
+fn pages_open_in_headless_chromium_without_console_errors() {
+    let Some(exe) = chromium() else { return };
+    let dir = test_dir("catalog_chromium");
+    // The console check itself: a page that logs an error must be caught.
+    std::fs::write(
+        dir.join("control.html"),
+        "<!DOCTYPE html><script>console.error('x')</script>",
+    )
+    .unwrap();
+    let (_, console) = open_in_chromium(&exe, &dir.join("control.html"), &dir.join("profile"));
+    assert_eq!(console.len(), 1, "the console capture works");
+
+    let inputs = write_inputs(&dir);
+    run_catalog(&dir, &inputs, "out", "2");
+    let out = dir.join("out");
+    let (dom, console) = open_in_chromium(&exe, &out.join("index.html"), &dir.join("profile"));
+    assert!(console.is_empty(), "index.html console: {console:?}");
+    assert_eq!(
+        dom.matches("<tr class=\"luminaire\">").count(),
+        3,
+        "one row per luminaire"
+    );
+    assert_eq!(dom.matches("<tr class=\"failure\">").count(), 1);
+    assert_eq!(dom.matches("<svg").count(), 3, "a diagram per row");
+    // Every link of the index resolves: pages, the CSV and the errors anchor.
+    let links = hrefs(&dom);
+    assert!(links.len() >= 5, "{links:?}");
+    for h in &links {
+        if let Some(anchor) = h.strip_prefix('#') {
+            assert!(dom.contains(&format!("id=\"{anchor}\"")), "anchor {h}");
+        } else if !h.starts_with("data:") {
+            assert!(out.join(h).is_file(), "link {h} resolves");
+        }
+    }
+    let first = links.iter().find(|h| h.ends_with(".html")).unwrap();
+    let (page, console) = open_in_chromium(&exe, &out.join(first), &dir.join("profile"));
+    assert!(console.is_empty(), "{first} console: {console:?}");
+    assert!(
+        page.contains("<h1>Downlight</h1>"),
+        "{first} is the first luminaire's page"
+    );
+    assert_eq!(page.matches("<svg").count(), 2);
+    for h in hrefs(&page) {
+        if !h.starts_with("data:") {
+            assert!(out.join(&h).is_file(), "link {h} on {first} resolves");
+        }
+    }
+}
