@@ -163,6 +163,18 @@ fn catalog_builds_pages_index_csv_and_an_errors_section() {
         "polar and cartesian inline"
     );
     assert!(sheet.contains("<td>LED &lt;3000 K&gt;</td>"));
+    // Every page is well-formed XML too (void elements self-closed), so its structure can
+    // be checked strictly.
+    for (name, bytes) in files.iter().filter(|(n, _)| n.ends_with(".html")) {
+        let text = std::str::from_utf8(bytes).unwrap();
+        let opts = resvg::usvg::roxmltree::ParsingOptions {
+            allow_dtd: true,
+            ..Default::default()
+        };
+        let doc = resvg::usvg::roxmltree::Document::parse_with_options(text, opts)
+            .unwrap_or_else(|e| panic!("{name} is not well-formed: {e}"));
+        assert_eq!(doc.root_element().tag_name().name(), "html");
+    }
     // No absolute paths anywhere: the folder can move.
     let abs = dir.to_string_lossy().into_owned();
     for (name, bytes) in &files {

@@ -1,5 +1,7 @@
 //! The datasheet pages and the index, as self-contained HTML (inline CSS and SVG, no
 //! scripts, no external resources), so they open from disk with nothing else around.
+//! Void elements are self-closed and only XML's five entities are used, so every page is
+//! also well-formed XML, which tests check with an XML parser.
 
 use std::fmt::Write;
 
@@ -22,9 +24,9 @@ pre,.kw td{white-space:pre-wrap;margin:0}.errors td{color:#a00}";
 fn head(out: &mut String, title: &str) {
     let _ = write!(
         out,
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
-         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
-         <link rel=\"icon\" href=\"data:,\">\n<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n",
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n\
+         <link rel=\"icon\" href=\"data:,\"/>\n<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n",
         escape(title),
         STYLE.replace("FONTS", FONT_FAMILY)
     );

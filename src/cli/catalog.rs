@@ -120,8 +120,11 @@ fn collect(args: &[PathBuf]) -> (Vec<Input>, Vec<Failure>) {
             });
         }
     }
+    // A file named twice (as itself and inside a folder) is built once, under the name
+    // that sorts first.
     inputs.sort();
-    inputs.dedup_by(|a, b| a.path == b.path);
+    let mut seen = std::collections::BTreeSet::new();
+    inputs.retain(|i| seen.insert(std::fs::canonicalize(&i.path).unwrap_or(i.path.clone())));
     (inputs, failures)
 }
 
