@@ -14,10 +14,12 @@ pub struct KeyFigures {
     pub lor: Option<f64>,
     /// Maximum intensity, cd.
     pub max_cd: f64,
-    /// Beam angle (50 % of maximum), degrees.
-    pub beam_angle_deg: Option<f64>,
-    /// Field angle (10 % of maximum), degrees.
-    pub field_angle_deg: Option<f64>,
+    /// Beam angle (50 % of the plane pair's maximum) in C0-C180 and C90-C270, degrees.
+    pub beam_angle_deg: [Option<f64>; 2],
+    /// Field angle (10 %) in C0-C180 and C90-C270, degrees.
+    pub field_angle_deg: [Option<f64>; 2],
+    /// Downward flux fraction.
+    pub dff: Option<f64>,
     /// CIE flux code (five numbers).
     pub cie_flux_code: Option<String>,
     /// Input power, W.
@@ -55,8 +57,9 @@ pub fn key_figures(dist: &Distribution) -> KeyFigures {
         lamp_flux_lm,
         lor: None,
         max_cd: dist.max_stored_cd(),
-        beam_angle_deg: None,
-        field_angle_deg: None,
+        beam_angle_deg: [None, None],
+        field_angle_deg: [None, None],
+        dff: None,
         cie_flux_code: None,
         input_watts,
         efficacy_lm_per_w: flux_lm.zip(input_watts).map(|(f, w)| f / w),

@@ -51,11 +51,11 @@ fn row(out: &mut String, label: &str, value: &str) {
     );
 }
 
-fn beam_field(s: &Sheet) -> String {
-    let f = &s.figures;
-    match (f.beam_angle_deg, f.field_angle_deg) {
-        (None, None) => "\u{2013}".into(),
-        (b, fl) => format!("{} / {}", show(b, 1, "\u{b0}"), show(fl, 1, "\u{b0}")),
+/// A figure in the two plane pairs: `34.5° / 40.2°`.
+fn pair(v: [Option<f64>; 2]) -> String {
+    match v {
+        [None, None] => "\u{2013}".into(),
+        [a, b] => format!("{} / {}", show(a, 1, "\u{b0}"), show(b, 1, "\u{b0}")),
     }
 }
 
@@ -105,13 +105,18 @@ pub fn datasheet_html(s: &Sheet) -> String {
     );
     row(
         &mut out,
-        "Beam angle (50 %)",
-        &show(f.beam_angle_deg, 1, "\u{b0}"),
+        "Beam angle (50 %), C0-C180 / C90-C270",
+        &pair(f.beam_angle_deg),
     );
     row(
         &mut out,
-        "Field angle (10 %)",
-        &show(f.field_angle_deg, 1, "\u{b0}"),
+        "Field angle (10 %), C0-C180 / C90-C270",
+        &pair(f.field_angle_deg),
+    );
+    row(
+        &mut out,
+        "Downward flux fraction",
+        &show(f.dff.map(|x| x * 100.0), 1, "%"),
     );
     row(
         &mut out,
@@ -178,7 +183,7 @@ pub fn index_html(sheets: &[Sheet], failures: &[Failure]) -> String {
     out.push_str(
         "<table class=\"catalog\">\n<thead><tr><th>Diagram</th><th>Luminaire</th>\
          <th>Manufacturer</th><th>Flux</th><th>LOR</th><th>Max intensity</th>\
-         <th>Beam / field</th><th>CIE flux code</th><th>Power</th><th>Efficacy</th>\
+         <th>Beam angle</th><th>Field angle</th><th>CIE flux code</th><th>Power</th><th>Efficacy</th>\
          <th>File</th></tr></thead>\n<tbody>\n",
     );
     for s in sheets {
@@ -195,7 +200,8 @@ pub fn index_html(sheets: &[Sheet], failures: &[Failure]) -> String {
             show(f.flux_lm, 0, "lm"),
             show(f.lor.map(|x| x * 100.0), 1, "%"),
             show(Some(f.max_cd), 0, "cd"),
-            beam_field(s),
+            pair(f.beam_angle_deg),
+            pair(f.field_angle_deg),
             f.cie_flux_code.clone().unwrap_or_else(|| "\u{2013}".into()),
             show(f.input_watts, 1, "W"),
             show(f.efficacy_lm_per_w, 1, "lm/W"),

@@ -26,8 +26,10 @@ fn csv_num(v: Option<f64>, decimals: usize) -> String {
         .unwrap_or_default()
 }
 
+const COLUMNS: usize = 26;
+
 /// The CSV header: the same figures as the index, one column per figure, units in names.
-const CSV_HEADER: [&str; 23] = [
+const CSV_HEADER: [&str; COLUMNS] = [
     "page",
     "source",
     "name",
@@ -39,8 +41,11 @@ const CSV_HEADER: [&str; 23] = [
     "lamp_flux_lm",
     "lor_percent",
     "max_cd",
-    "beam_angle_deg",
-    "field_angle_deg",
+    "beam_c0_c180_deg",
+    "beam_c90_c270_deg",
+    "field_c0_c180_deg",
+    "field_c90_c270_deg",
+    "dff_percent",
     "cie_flux_code",
     "input_w",
     "efficacy_lm_per_w",
@@ -61,7 +66,7 @@ pub fn catalog_csv(sheets: &[Sheet], failures: &[Failure]) -> String {
     for s in sheets {
         let f = &s.figures;
         let (l, wd, h) = f.size_m;
-        let row: [String; 23] = [
+        let row: [String; COLUMNS] = [
             s.page.clone(),
             s.source.clone(),
             s.name(),
@@ -73,8 +78,11 @@ pub fn catalog_csv(sheets: &[Sheet], failures: &[Failure]) -> String {
             csv_num(f.lamp_flux_lm, 1),
             csv_num(f.lor.map(|x| x * 100.0), 1),
             csv_num(Some(f.max_cd), 1),
-            csv_num(f.beam_angle_deg, 1),
-            csv_num(f.field_angle_deg, 1),
+            csv_num(f.beam_angle_deg[0], 1),
+            csv_num(f.beam_angle_deg[1], 1),
+            csv_num(f.field_angle_deg[0], 1),
+            csv_num(f.field_angle_deg[1], 1),
+            csv_num(f.dff.map(|x| x * 100.0), 1),
             f.cie_flux_code.clone().unwrap_or_default(),
             csv_num(f.input_watts, 1),
             csv_num(f.efficacy_lm_per_w, 1),
@@ -89,9 +97,9 @@ pub fn catalog_csv(sheets: &[Sheet], failures: &[Failure]) -> String {
         csv_record(&mut out, row.iter().map(String::as_str));
     }
     for fail in failures {
-        let mut row: [String; 23] = Default::default();
+        let mut row: Vec<String> = vec![String::new(); COLUMNS];
         row[1] = fail.source.clone();
-        row[22] = fail.message.clone();
+        row[COLUMNS - 1] = fail.message.clone();
         csv_record(&mut out, row.iter().map(String::as_str));
     }
     out
@@ -124,6 +132,12 @@ pub(crate) fn symmetry_name(s: &Sheet) -> String {
 }
 
 #[derive(Serialize)]
+struct PairJson {
+    c0_c180: Option<f64>,
+    c90_c270: Option<f64>,
+}
+
+#[derive(Serialize)]
 struct Summary<'a> {
     candela_artifact: &'static str,
     version: u32,
@@ -139,8 +153,9 @@ struct Summary<'a> {
     lamp_flux_lm: Option<f64>,
     lor: Option<f64>,
     max_cd: f64,
-    beam_angle_deg: Option<f64>,
-    field_angle_deg: Option<f64>,
+    beam_angle_deg: PairJson,
+    field_angle_deg: PairJson,
+    dff: Option<f64>,
     cie_flux_code: Option<&'a str>,
     input_w: Option<f64>,
     efficacy_lm_per_w: Option<f64>,
@@ -172,8 +187,15 @@ pub fn summary_json(s: &Sheet) -> String {
         lamp_flux_lm: r(f.lamp_flux_lm),
         lor: r(f.lor),
         max_cd: json_f64(f.max_cd, 6),
-        beam_angle_deg: r(f.beam_angle_deg),
-        field_angle_deg: r(f.field_angle_deg),
+        beam_angle_deg: PairJson {
+            c0_c180: r(f.beam_angle_deg[0]),
+            c90_c270: r(f.beam_angle_deg[1]),
+        },
+        field_angle_deg: PairJson {
+            c0_c180: r(f.field_angle_deg[0]),
+            c90_c270: r(f.field_angle_deg[1]),
+        },
+        dff: r(f.dff),
         cie_flux_code: f.cie_flux_code.as_deref(),
         input_w: r(f.input_watts),
         efficacy_lm_per_w: r(f.efficacy_lm_per_w),
