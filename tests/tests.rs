@@ -1,7 +1,9 @@
 //! All integration tests, in one binary (one link step).
 
 mod catalog;
+mod cli_basic;
 mod formats_gonio;
 mod formats_ldt;
+mod photometry;
 mod plot;
 mod util;
