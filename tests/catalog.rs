@@ -32,7 +32,7 @@ fn write_inputs(dir: &Path) -> Vec<String> {
             })
             .collect();
         let d = Distribution::new(planes, g.clone(), cd, sym, info).unwrap();
-        serde_json::to_string(&d).unwrap()
+        candela::photometry::dump::to_json(&d)
     };
     std::fs::create_dir_all(dir.join("in/sub")).unwrap();
     let files = [

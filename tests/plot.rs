@@ -282,7 +282,7 @@ fn cli_plot_writes_the_same_bytes_and_a_depfile() {
     let dir = crate::util::test_dir("plot_cli");
     let d = asymmetric();
     let input = dir.join("lum.json");
-    std::fs::write(&input, serde_json::to_string(&d).unwrap()).unwrap();
+    std::fs::write(&input, candela::photometry::dump::to_json(&d)).unwrap();
     for kind in ["polar", "cartesian"] {
         let out = format!("{kind}.svg");
         let args = [

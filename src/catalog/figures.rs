@@ -1,6 +1,6 @@
 //! The key figures a datasheet shows, gathered from the photometry stage.
 
-use crate::photometry::{Distribution, LuminousShape};
+use crate::photometry::{Distribution, LuminousShape, metrics};
 
 /// What a datasheet and the index show about a luminaire. `None` where the file does not
 /// say (no lamp flux for absolute photometry, no wattage) or a figure is undefined.
@@ -49,18 +49,25 @@ pub fn key_figures(dist: &Distribution) -> KeyFigures {
     let info = dist.luminaire();
     let lamp_flux_lm = info.lamp_flux_lm.filter(|f| f.is_finite() && *f > 0.0);
     let input_watts = info.input_watts.filter(|w| w.is_finite() && *w > 0.0);
-    // TODO(merge): flux, LOR, beam and field angles and the CIE flux code come from the
-    // photometry stage's metrics once that branch lands on main.
-    let flux_lm: Option<f64> = None;
+    let m = metrics(dist);
+    let finite = |x: f64| Some(x).filter(|v| v.is_finite());
+    let flux_lm = finite(m.flux_lm);
+    let code = m.cie_flux_code;
+    let cie_flux_code = code.iter().any(Option::is_some).then(|| {
+        code.iter()
+            .map(|n| n.map(|v| v.to_string()).unwrap_or_else(|| "-".into()))
+            .collect::<Vec<_>>()
+            .join(" ")
+    });
     KeyFigures {
         flux_lm,
         lamp_flux_lm,
-        lor: None,
-        max_cd: dist.max_stored_cd(),
-        beam_angle_deg: [None, None],
-        field_angle_deg: [None, None],
-        dff: None,
-        cie_flux_code: None,
+        lor: m.lor.filter(|v| v.is_finite()),
+        max_cd: m.max_intensity_cd,
+        beam_angle_deg: [m.beam_angle_deg.c0_c180, m.beam_angle_deg.c90_c270],
+        field_angle_deg: [m.field_angle_deg.c0_c180, m.field_angle_deg.c90_c270],
+        dff: m.dff.filter(|v| v.is_finite()),
+        cie_flux_code,
         input_watts,
         efficacy_lm_per_w: flux_lm.zip(input_watts).map(|(f, w)| f / w),
         shape: shape_name(&info.luminous_shape),

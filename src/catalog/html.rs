@@ -7,7 +7,7 @@ use std::fmt::Write;
 
 use super::table::{show, symmetry_name};
 use super::{Failure, Sheet};
-use crate::plot::{FONT_FAMILY, escape};
+use crate::plot::{FONT_FAMILY, ellipsize, escape};
 use crate::util::fixed;
 
 const STYLE: &str = "body{margin:1.5em auto;max-width:72em;padding:0 1em;color:#222;\
@@ -16,7 +16,8 @@ h1{font-size:1.5em;margin:.2em 0}h2{font-size:1.15em;margin-top:1.5em}\
 nav{font-size:.9em}.sub{color:#555;margin-top:0}\
 table{border-collapse:collapse}th,td{padding:.25em .6em;border-bottom:1px solid #ddd;\
 text-align:left;vertical-align:middle}th{background:#f4f4f4}\
-td.num{text-align:right;white-space:nowrap}\
+td.num{text-align:right;white-space:nowrap}td.name{max-width:20em}\
+td.file{font-size:.8em;color:#555;word-break:break-all}\
 .diagrams{display:flex;flex-wrap:wrap;gap:1em}figure{margin:0}\
 figcaption{font-size:.85em;color:#555}svg{max-width:100%;height:auto}\
 pre,.kw td{white-space:pre-wrap;margin:0}.errors td{color:#a00}";
@@ -51,11 +52,19 @@ fn row(out: &mut String, label: &str, value: &str) {
     );
 }
 
+/// `54.4°`, or an en dash.
+fn degrees(v: Option<f64>) -> String {
+    match v {
+        Some(x) if x.is_finite() => format!("{}\u{b0}", fixed(x, 1)),
+        _ => "\u{2013}".into(),
+    }
+}
+
 /// A figure in the two plane pairs: `34.5° / 40.2°`.
 fn pair(v: [Option<f64>; 2]) -> String {
     match v {
         [None, None] => "\u{2013}".into(),
-        [a, b] => format!("{} / {}", show(a, 1, "\u{b0}"), show(b, 1, "\u{b0}")),
+        [a, b] => format!("{} / {}", degrees(a), degrees(b)),
     }
 }
 
@@ -190,11 +199,12 @@ pub fn index_html(sheets: &[Sheet], failures: &[Failure]) -> String {
         let f = &s.figures;
         let _ = write!(
             out,
-            "<tr class=\"luminaire\"><td>{}</td><td><a href=\"{}.html\">{}</a></td><td>{}</td>",
+            "<tr class=\"luminaire\"><td>{}</td><td class=\"name\"><a href=\"{}.html\" title=\"{}\">{}</a></td><td>{}</td>",
             inline_svg(&s.thumbnail_svg).trim_end(),
             s.page,
             escape(&s.name()),
-            escape(&s.info.manufacturer)
+            escape(&ellipsize(&s.name(), 70)),
+            escape(&ellipsize(&s.info.manufacturer, 40))
         );
         let cells = [
             show(f.flux_lm, 0, "lm"),
@@ -209,7 +219,7 @@ pub fn index_html(sheets: &[Sheet], failures: &[Failure]) -> String {
         for c in cells {
             let _ = write!(out, "<td class=\"num\">{}</td>", escape(&c));
         }
-        let _ = writeln!(out, "<td>{}</td></tr>", escape(&s.source));
+        let _ = writeln!(out, "<td class=\"file\">{}</td></tr>", escape(&s.source));
     }
     out.push_str("</tbody>\n</table>\n");
     if !failures.is_empty() {

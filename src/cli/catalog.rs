@@ -128,16 +128,24 @@ fn collect(args: &[PathBuf]) -> (Vec<Input>, Vec<Failure>) {
     (inputs, failures)
 }
 
-fn build_one(input: &Input, page: &str) -> Result<(Sheet, Vec<PathBuf>), Failure> {
+/// A built sheet, the files read for it, and its warnings (already formatted).
+type Built = (Sheet, Vec<PathBuf>, Vec<String>);
+
+fn build_one(input: &Input, page: &str) -> Result<Built, Failure> {
     let fail = |message: String| Failure {
         source: input.shown.clone(),
         // The loader names the path it was given; show the relative name instead.
         message: message.replace(&*input.path.to_string_lossy(), &input.shown),
     };
-    let (dist, read) = super::plot::load(&input.path).map_err(|e| fail(e.to_string()))?;
-    let sheet = Sheet::build(input.shown.clone(), page.to_string(), &dist)
+    let loaded = super::load::load(&input.path).map_err(|e| fail(e.to_string()))?;
+    let warnings = loaded
+        .warnings
+        .iter()
+        .map(|w| super::load::format_warning(Path::new(&input.shown), w))
+        .collect();
+    let sheet = Sheet::build(input.shown.clone(), page.to_string(), &loaded.distribution)
         .map_err(|e| fail(format!("{}: error: {e}", input.shown)))?;
-    Ok((sheet, read))
+    Ok((sheet, loaded.files_read, warnings))
 }
 
 fn progress(len: usize, quiet: bool) -> ProgressBar {
@@ -170,7 +178,7 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         .map_err(|e| CliError::failed(format!("error: cannot start worker threads: {e}")))?;
     let bar = progress(inputs.len(), ctx.quiet);
     // par_iter().map().collect() keeps input order, whatever thread did the work.
-    let results: Vec<Result<(Sheet, Vec<PathBuf>), Failure>> = pool.install(|| {
+    let results: Vec<Result<Built, Failure>> = pool.install(|| {
         inputs
             .par_iter()
             .zip(pages.par_iter())
@@ -187,7 +195,10 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     let mut read = Vec::new();
     for r in results {
         match r {
-            Ok((s, files)) => {
+            Ok((s, files, warnings)) => {
+                for w in &warnings {
+                    ctx.warn(w);
+                }
                 sheets.push(s);
                 read.extend(files);
             }

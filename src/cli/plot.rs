@@ -1,11 +1,10 @@
 //! `candela plot`: one luminaire's polar or cartesian diagram as SVG.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use super::{CliError, Ctx};
 use crate::catalog::{default_planes, key_figures};
-use crate::photometry::Distribution;
 use crate::plot::{
     Curves, DiagramTitle, PlanePair, PlotOptions, Scale, Unit, cartesian_svg, polar_svg,
 };
@@ -33,7 +32,7 @@ pub enum UnitArg {
 /// Arguments of `candela plot`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The luminaire: IES, LDT or a JSON dump.
+    /// The luminaire: IES, LDT or a JSON dump (`-` for stdin).
     pub input: PathBuf,
     /// Where to write the SVG (`-` for stdout).
     #[arg(short, long)]
@@ -56,18 +55,14 @@ pub struct Args {
     pub depfile: Option<PathBuf>,
 }
 
-/// Read a distribution. TODO(merge): replaced by the common loader (cli/load.rs) when the
-/// readers land; until then only JSON dumps of a `Distribution` are read.
-pub(crate) fn load(path: &Path) -> Result<(Distribution, Vec<PathBuf>), CliError> {
-    let bytes = std::fs::read(path).map_err(|e| CliError::io(path, &e))?;
-    let d: Distribution = serde_json::from_slice(&bytes).map_err(|e| CliError::in_file(path, e))?;
-    Ok((d, vec![path.to_path_buf()]))
-}
-
 /// Run `candela plot`.
 pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
-    let _ = ctx;
-    let (dist, mut read) = load(&args.input)?;
+    let loaded = super::load::load(&args.input)?;
+    for w in &loaded.warnings {
+        ctx.warn(&loaded.format_warning(w));
+    }
+    let dist = loaded.distribution;
+    let mut read = loaded.files_read;
     let info = dist.luminaire();
     let unit = args.unit.map(|u| match u {
         UnitArg::Cd => Unit::Candela,

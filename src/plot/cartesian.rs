@@ -9,7 +9,7 @@ use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint};
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use super::svg::{FONT_FAMILY, clean_text};
+use super::svg::{FONT_FAMILY, clean_text, ellipsize};
 use super::ticks::nice_ticks;
 use super::{
     Curves, PLANE_COLORS, PlotError, PlotOptions, curve_gammas, has_uplight, max_value, plane_dash,
@@ -103,7 +103,7 @@ pub fn cartesian_svg(curves: &Curves, opts: &PlotOptions) -> Result<String, Plot
         let mut builder = ChartBuilder::on(&root);
         if let (Some(t), false) = (&opts.title, opts.thumbnail) {
             builder.caption(
-                clean_text(&format!("{}: {}", t.name, t.figures())),
+                clean_text(&format!("{}: {}", ellipsize(&t.name, 48), t.figures())),
                 (FONT_FAMILY, 17),
             );
         }

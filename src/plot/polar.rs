@@ -5,7 +5,7 @@
 //! on the left. Rings at round values of the unit, spokes every 15 degrees (labelled
 //! every 30). Only the lower half is drawn when there is no up-light.
 
-use super::svg::{Anchor, Stroke, Svg};
+use super::svg::{Anchor, Stroke, Svg, ellipsize};
 use super::ticks::{Ticks, nice_ticks};
 use super::{Curves, PLANE_COLORS, PlotOptions, curve_gammas, has_uplight, max_value, plane_dash};
 use crate::util::fixed;
@@ -111,7 +111,8 @@ pub fn polar_svg(curves: &Curves, opts: &PlotOptions) -> String {
             Anchor::Middle,
             "#111111",
             "font-weight=\"bold\"",
-            &t.name,
+            // About 0.6 em per character at 15 px across 480 px.
+            &ellipsize(&t.name, 52),
         );
         svg.text(lay.cx, 36.0, 12.0, Anchor::Middle, &t.figures());
         svg.end_group();

@@ -68,6 +68,21 @@ pub fn clean_text(s: &str) -> String {
         .collect()
 }
 
+/// At most `max_chars` characters: longer text is cut at a word boundary where one is
+/// near, and ends with an ellipsis (names in IES files run to several hundred characters).
+pub fn ellipsize(s: &str, max_chars: usize) -> String {
+    let s = s.trim();
+    if s.chars().count() <= max_chars {
+        return s.to_string();
+    }
+    let cut: String = s.chars().take(max_chars.saturating_sub(1)).collect();
+    let keep = match cut.rfind(' ') {
+        Some(i) if i * 4 >= cut.len() * 3 => &cut[..i],
+        _ => &cut[..],
+    };
+    format!("{}\u{2026}", keep.trim_end())
+}
+
 /// How a line is stroked.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Stroke {
@@ -293,6 +308,17 @@ mod tests {
     #[test]
     fn escapes_markup_and_controls() {
         assert_eq!(escape("a<b>&\"c'\u{1}"), "a&lt;b&gt;&amp;&quot;c&#39; ");
+    }
+
+    #[test]
+    fn long_text_is_cut_with_an_ellipsis() {
+        assert_eq!(ellipsize("short", 10), "short");
+        assert_eq!(ellipsize("one two three four", 12), "one two\u{2026}");
+        assert_eq!(ellipsize("abcdefghijkl", 6), "abcde\u{2026}");
+        assert_eq!(
+            ellipsize("\u{e9}\u{e9}\u{e9}\u{e9}", 3),
+            "\u{e9}\u{e9}\u{2026}"
+        );
     }
 
     #[test]
