@@ -33,6 +33,7 @@ pub(super) fn object_bounds(o: &Object) -> Option<(DVec3, DVec3)> {
     Some(it.fold((first, first), |(lo, hi), p| (lo.min(p), hi.max(p))))
 }
 
+/// The eight corners of an axis-aligned box.
 fn corners(lo: DVec3, hi: DVec3) -> Vec<DVec3> {
     (0..8)
         .map(|i| {
@@ -45,6 +46,7 @@ fn corners(lo: DVec3, hi: DVec3) -> Vec<DVec3> {
         .collect()
 }
 
+/// `position`, `rotation_deg` and `scale`, checked (finite; scale > 0 on every axis).
 fn placement(
     cx: &Ctx,
     position: Option<&Spanned<[f64; 3]>>,
@@ -82,6 +84,8 @@ fn placement(
     })
 }
 
+/// One `[[object]]`: its kind, the keys that kind allows, placement, reflectance, name;
+/// OBJ files are read here.
 pub(super) fn object(
     cx: &Ctx,
     o: &Spanned<raw::RawObject>,
@@ -198,6 +202,7 @@ pub(super) fn object(
     })
 }
 
+/// A size given as one number or `[a, b]`, both > 0.
 fn pair(
     cx: &Ctx,
     v: &Option<Spanned<raw::Pair>>,
@@ -219,6 +224,7 @@ fn pair(
     }
 }
 
+/// A built-in table's sizes, defaults filled in, checked to make a table (legs fit).
 fn table(cx: &Ctx, o: &raw::RawObject, whole: Range<usize>) -> Result<Table, SceneError> {
     let d = Table::default();
     let t = Table {
@@ -265,6 +271,7 @@ fn table(cx: &Ctx, o: &raw::RawObject, whole: Range<usize>) -> Result<Table, Sce
     Ok(t)
 }
 
+/// A built-in chair's sizes, defaults filled in, checked to make a chair.
 fn chair(cx: &Ctx, o: &raw::RawObject, whole: Range<usize>) -> Result<Chair, SceneError> {
     let d = Chair::default();
     let c = Chair {

@@ -10,6 +10,7 @@ use super::raw;
 use super::validate::{check_name, finite3, positive, unique_name};
 use super::{Grid, Room, View};
 
+/// A direction, normalised; the zero vector is an error.
 fn unit(cx: &Ctx, v: &Spanned<[f64; 3]>, what: &str) -> Result<DVec3, SceneError> {
     let d = finite3(cx, v, what)?;
     let len = d.length();
@@ -19,6 +20,7 @@ fn unit(cx: &Ctx, v: &Spanned<[f64; 3]>, what: &str) -> Result<DVec3, SceneError
     Ok(d / len)
 }
 
+/// One `[[grid]]`: a height plane over the room, or a rectangle from origin and axes.
 pub(super) fn grid(
     cx: &Ctx,
     g: &Spanned<raw::RawGrid>,
@@ -166,6 +168,7 @@ pub(super) fn grid(
     })
 }
 
+/// `[camera]` or one `[[view]]`.
 pub(super) fn view(
     cx: &Ctx,
     v: &Spanned<raw::RawView>,

@@ -168,6 +168,7 @@ pub fn parse(text: &str, base: &Path, file: &Path) -> Result<Loaded, SceneError>
     ))
 }
 
+/// An explicit name: not empty, not seen before.
 pub(super) fn check_name(
     cx: &Ctx,
     n: &Spanned<String>,
@@ -195,6 +196,7 @@ pub(super) fn unique_name(base: &str, taken: &mut BTreeSet<String>) -> String {
     name
 }
 
+/// Three finite numbers.
 pub(super) fn finite3(cx: &Ctx, v: &Spanned<[f64; 3]>, what: &str) -> Result<DVec3, SceneError> {
     let a = *v.get_ref();
     if a.iter().any(|x| !x.is_finite()) {
@@ -203,6 +205,7 @@ pub(super) fn finite3(cx: &Ctx, v: &Spanned<[f64; 3]>, what: &str) -> Result<DVe
     Ok(DVec3::from_array(a))
 }
 
+/// A finite number > 0.
 pub(super) fn positive(cx: &Ctx, v: &Spanned<f64>, what: &str) -> Result<f64, SceneError> {
     let x = *v.get_ref();
     if !(x.is_finite() && x > 0.0) {
@@ -211,6 +214,7 @@ pub(super) fn positive(cx: &Ctx, v: &Spanned<f64>, what: &str) -> Result<f64, Sc
     Ok(x)
 }
 
+/// A finite number > 0, or the default when absent.
 pub(super) fn opt_positive(
     cx: &Ctx,
     v: &Option<Spanned<f64>>,
@@ -223,6 +227,7 @@ pub(super) fn opt_positive(
     }
 }
 
+/// Each channel finite and in [0, 1).
 pub(super) fn reflectance(
     cx: &Ctx,
     span: Range<usize>,
@@ -241,6 +246,7 @@ pub(super) fn reflectance(
     Ok(v)
 }
 
+/// `[room]`: size, reflectances, openings.
 fn room(cx: &Ctx, r: &Spanned<raw::RawRoom>) -> Result<Room, SceneError> {
     let r = r.get_ref();
     let size = finite3(cx, &r.size, "room size")?;
@@ -298,6 +304,7 @@ fn room(cx: &Ctx, r: &Spanned<raw::RawRoom>) -> Result<Room, SceneError> {
     })
 }
 
+/// One `[[luminaire]]`: the file must exist; the name defaults to its stem.
 fn luminaire(
     cx: &Ctx,
     l: &Spanned<raw::RawLuminaire>,
@@ -346,6 +353,7 @@ fn luminaire(
     })
 }
 
+/// `[mesh]`, defaults filled in.
 fn mesh_settings(cx: &Ctx, m: Option<&raw::RawMesh>) -> Result<MeshSettings, SceneError> {
     let Some(m) = m else {
         return Ok(MeshSettings::default());
