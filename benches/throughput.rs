@@ -4,6 +4,10 @@
 //! them over and over for about two seconds per format and prints MB/s (10^6 bytes of
 //! input per second, decode + parse, warnings and positions included). Files a reader
 //! rejects are counted and reported, not timed.
+//!
+//! Two figures are printed: per second of wall time, and per second of this thread's CPU
+//! time (Linux `/proc/thread-self/schedstat`). On a shared machine the wall figure mostly
+//! measures the other processes; the CPU figure is the reader's own speed.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -28,18 +32,30 @@ fn load(dir: &Path) -> Vec<(String, Vec<u8>)> {
     v
 }
 
-/// Parse `files` with `parse` until `budget` has passed; returns (MB/s, rounds).
+/// Nanoseconds this thread has run on a CPU, where the kernel says.
+fn cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
+
+/// Parse `files` with `parse` until `budget` has passed; returns (wall MB/s, CPU MB/s,
+/// rounds).
 fn measure<E>(
     files: &[&[u8]],
     budget: Duration,
     parse: impl Fn(&[u8]) -> Result<usize, E>,
-) -> (f64, u32) {
+) -> (f64, Option<f64>, u32) {
     let bytes: usize = files.iter().map(|f| f.len()).sum();
     // Warm up.
     for f in files {
         let _ = black_box(parse(black_box(f)));
     }
     let start = Instant::now();
+    let cpu0 = cpu_ns();
     let mut rounds = 0u32;
     while start.elapsed() < budget {
         for f in files {
@@ -48,7 +64,9 @@ fn measure<E>(
         rounds += 1;
     }
     let secs = start.elapsed().as_secs_f64();
-    (bytes as f64 * f64::from(rounds) / secs / 1e6, rounds)
+    let cpu_secs = cpu0.zip(cpu_ns()).map(|(a, b)| (b - a) as f64 / 1e9);
+    let total = bytes as f64 * f64::from(rounds) / 1e6;
+    (total / secs, cpu_secs.map(|c| total / c), rounds)
 }
 
 fn report<E: std::fmt::Display>(
@@ -75,9 +93,10 @@ fn report<E: std::fmt::Display>(
         return;
     }
     let bytes: usize = ok.iter().map(|f| f.len()).sum();
-    let (mbps, rounds) = measure(&ok, Duration::from_secs(2), &parse);
+    let (wall, cpu, rounds) = measure(&ok, Duration::from_secs(2), &parse);
+    let cpu = cpu.map_or("n/a".to_string(), |c| format!("{c:.0}"));
     println!(
-        "{label}: {mbps:.0} MB/s ({} files, {:.2} MB, {rounds} rounds){}",
+        "{label}: {cpu} MB/s per CPU second, {wall:.0} MB/s wall ({} files, {:.2} MB, {rounds} rounds){}",
         ok.len(),
         bytes as f64 / 1e6,
         if failed.is_empty() {

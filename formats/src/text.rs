@@ -95,38 +95,48 @@ pub struct LineEnds {
     pub cr: usize,
 }
 
-/// Count CRLF, LF and lone CR line ends in one pass.
+/// Count CRLF, LF and lone CR line ends. This runs over every byte of every file, so the
+/// counts are taken 128 bytes at a time into `u8` lanes, which the compiler vectorises.
 pub fn count_line_ends(bytes: &[u8]) -> LineEnds {
-    let mut ends = LineEnds::default();
-    let mut prev_cr = false;
-    for &b in bytes {
-        match b {
-            b'\n' => {
-                if prev_cr {
-                    ends.crlf += 1;
-                } else {
-                    ends.lf += 1;
-                }
-                prev_cr = false;
-            }
-            b'\r' => {
-                if prev_cr {
-                    ends.cr += 1;
-                }
-                prev_cr = true;
-            }
-            _ => {
-                if prev_cr {
-                    ends.cr += 1;
-                }
-                prev_cr = false;
-            }
+    const CHUNK: usize = 128;
+    let count = |hay: &[u8], needle: u8| -> usize {
+        let mut chunks = hay.chunks_exact(CHUNK);
+        let mut n = 0usize;
+        for c in &mut chunks {
+            n += usize::from(
+                c.iter()
+                    .fold(0u8, |acc, &b| acc.wrapping_add(u8::from(b == needle))),
+            );
         }
+        n + chunks.remainder().iter().filter(|&&b| b == needle).count()
+    };
+    let lf = count(bytes, b'\n');
+    let cr = count(bytes, b'\r');
+    let crlf = if cr == 0 || lf == 0 {
+        0
+    } else {
+        // Pairs (bytes[i], bytes[i + 1]) == (CR, LF).
+        let (a, b) = (&bytes[..bytes.len() - 1], &bytes[1..]);
+        let mut n = 0usize;
+        let mut ca = a.chunks_exact(CHUNK);
+        let mut cb = b.chunks_exact(CHUNK);
+        for (x, y) in (&mut ca).zip(&mut cb) {
+            n += usize::from(x.iter().zip(y).fold(0u8, |acc, (&p, &q)| {
+                acc.wrapping_add(u8::from(p == b'\r') & u8::from(q == b'\n'))
+            }));
+        }
+        n + ca
+            .remainder()
+            .iter()
+            .zip(cb.remainder())
+            .filter(|&(&p, &q)| p == b'\r' && q == b'\n')
+            .count()
+    };
+    LineEnds {
+        crlf,
+        lf: lf - crlf,
+        cr: cr - crlf,
     }
-    if prev_cr {
-        ends.cr += 1;
-    }
-    ends
 }
 
 /// Split text into lines on CRLF, LF or a lone CR, keeping the byte offset where each starts.
@@ -269,6 +279,32 @@ mod tests {
                 cr: 1
             }
         );
+    }
+
+    fn naive_line_ends(b: &[u8]) -> LineEnds {
+        let mut e = LineEnds::default();
+        let mut i = 0;
+        while i < b.len() {
+            match (b[i], b.get(i + 1)) {
+                (b'\r', Some(b'\n')) => {
+                    e.crlf += 1;
+                    i += 1;
+                }
+                (b'\r', _) => e.cr += 1,
+                (b'\n', _) => e.lf += 1,
+                _ => {}
+            }
+            i += 1;
+        }
+        e
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn chunked_counts_match_naive(b in proptest::collection::vec(
+            proptest::sample::select(vec![b'\r', b'\n', b'a', b' ']), 0..600)) {
+            proptest::prop_assert_eq!(count_line_ends(&b), naive_line_ends(&b));
+        }
     }
 
     #[test]

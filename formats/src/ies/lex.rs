@@ -98,7 +98,7 @@ impl<'a> Lexer<'a> {
     }
 
     /// Skip separators, counting lines.
-    #[inline]
+    #[inline(always)]
     fn skip(&mut self) {
         let bytes = self.text.as_bytes();
         let mut i = self.pos;
@@ -163,6 +163,69 @@ impl<'a> Lexer<'a> {
         })
     }
 
+    /// Fast path for the common case: skip separators and read a plain decimal that ends
+    /// at a separator or the end of the text, returning it with its token. `None` leaves
+    /// the lexer at the token's start (separators skipped), for [`Lexer::next_number`].
+    #[inline(always)]
+    pub fn next_plain(&mut self) -> Option<(f64, Token<'a>)> {
+        self.skip();
+        let bytes = self.text.as_bytes();
+        let start = self.pos;
+        if start >= bytes.len() {
+            return None;
+        }
+        let (v, end) = scan_decimal(bytes, start);
+        let v = v?;
+        if end < bytes.len() && !is_sep(bytes[end]) {
+            return None;
+        }
+        self.pos = end;
+        Some((
+            v,
+            Token {
+                text: &self.text[start..end],
+                start,
+                line: self.line,
+                line_start: self.line_start,
+            },
+        ))
+    }
+
+    /// The next token and its value (`None` when it is not a number; the value may be
+    /// infinite or NaN for `inf`, `nan`, `1e999`). Plain decimals are read in the same
+    /// pass that finds the token's end; anything else goes to [`parse_number`].
+    #[inline]
+    pub fn next_number(&mut self) -> Option<(Token<'a>, Option<f64>)> {
+        self.skip();
+        let bytes = self.text.as_bytes();
+        let start = self.pos;
+        if start >= bytes.len() {
+            return None;
+        }
+        let (fast, end) = scan_decimal(bytes, start);
+        let mut i = end;
+        let value = if i >= bytes.len() || is_sep(bytes[i]) {
+            fast
+        } else {
+            None
+        };
+        let slow = value.is_none();
+        if slow {
+            while i < bytes.len() && !is_sep(bytes[i]) {
+                i += 1;
+            }
+        }
+        self.pos = i;
+        let tok = Token {
+            text: &self.text[start..i],
+            start,
+            line: self.line,
+            line_start: self.line_start,
+        };
+        let value = if slow { parse_number(tok.text) } else { value };
+        Some((tok, value))
+    }
+
     /// Finish: count the last line's length (call after the last token was taken and the
     /// rest has been looked at with [`Lexer::next_token`]).
     pub fn finish(&mut self) {
@@ -199,61 +262,54 @@ pub(crate) fn parse_number(s: &str) -> Option<f64> {
     fast_decimal(s.as_bytes()).or_else(|| s.parse::<f64>().ok())
 }
 
-/// `[+-]digits[.digits][(e|E)[+-]digits]` with at most 19 significant digits, read exactly
-/// when the mantissa fits 53 bits and the power of ten is at most 22 (one correctly
-/// rounded multiplication or division of exact operands). `None` hands over to the std
-/// parser, which handles everything else.
+/// Read a token of plain decimal text exactly, if it is one.
 #[inline]
 fn fast_decimal(b: &[u8]) -> Option<f64> {
-    let mut i = 0;
-    let neg = match b.first()? {
-        b'-' => {
-            i = 1;
+    match scan_decimal(b, 0) {
+        (Some(v), end) if end == b.len() => Some(v),
+        _ => None,
+    }
+}
+
+/// Scan `[+-]digits[.digits][(e|E)[+-]digits]` from `start`; returns the value when it can
+/// be had exactly and the offset where the scan stopped. Exact means at most 19 digits
+/// (leading zeros included), a mantissa within 2^53 and a power of ten within 22: then one
+/// multiplication or division of two exact operands is correctly rounded (Clinger's fast
+/// path), which is what `str::parse::<f64>` gives. `None` hands over to the std parser.
+#[inline(always)]
+fn scan_decimal(b: &[u8], start: usize) -> (Option<f64>, usize) {
+    let mut i = start;
+    let neg = match b.get(i) {
+        Some(b'-') => {
+            i += 1;
             true
         }
-        b'+' => {
-            i = 1;
+        Some(b'+') => {
+            i += 1;
             false
         }
         _ => false,
     };
     let mut mant: u64 = 0;
-    let mut digits = 0u32;
-    let mut exp: i64 = 0;
-    let mut any = false;
+    let int_start = i;
     while i < b.len() && b[i].is_ascii_digit() {
-        any = true;
-        if mant == 0 && b[i] == b'0' {
-            i += 1;
-            continue;
-        }
-        if digits >= 19 {
-            return None;
-        }
-        mant = mant * 10 + u64::from(b[i] - b'0');
-        digits += 1;
+        mant = mant.wrapping_mul(10).wrapping_add(u64::from(b[i] - b'0'));
         i += 1;
     }
+    let mut digits = i - int_start;
+    let mut exp: i64 = 0;
     if i < b.len() && b[i] == b'.' {
         i += 1;
+        let frac_start = i;
         while i < b.len() && b[i].is_ascii_digit() {
-            any = true;
-            if mant == 0 && b[i] == b'0' {
-                exp -= 1;
-                i += 1;
-                continue;
-            }
-            if digits >= 19 {
-                return None;
-            }
-            mant = mant * 10 + u64::from(b[i] - b'0');
-            digits += 1;
-            exp -= 1;
+            mant = mant.wrapping_mul(10).wrapping_add(u64::from(b[i] - b'0'));
             i += 1;
         }
+        digits += i - frac_start;
+        exp = -((i - frac_start) as i64);
     }
-    if !any {
-        return None;
+    if digits == 0 {
+        return (None, i);
     }
     if i < b.len() && (b[i] == b'e' || b[i] == b'E') {
         i += 1;
@@ -268,28 +324,27 @@ fn fast_decimal(b: &[u8]) -> Option<f64> {
             }
             _ => false,
         };
+        let e_start = i;
         let mut e: i64 = 0;
-        let mut edigits = 0;
         while i < b.len() && b[i].is_ascii_digit() {
             if e < 100_000 {
                 e = e * 10 + i64::from(b[i] - b'0');
             }
-            edigits += 1;
             i += 1;
         }
-        if edigits == 0 {
-            return None;
+        if i == e_start {
+            return (None, i);
         }
         exp += if eneg { -e } else { e };
     }
-    if i != b.len() {
-        return None;
+    if digits > 19 {
+        return (None, i);
     }
     if mant == 0 {
-        return Some(if neg { -0.0 } else { 0.0 });
+        return (Some(if neg { -0.0 } else { 0.0 }), i);
     }
     if mant > (1u64 << 53) || !(-22..=22).contains(&exp) {
-        return None;
+        return (None, i);
     }
     let m = mant as f64;
     let v = if exp >= 0 {
@@ -297,7 +352,7 @@ fn fast_decimal(b: &[u8]) -> Option<f64> {
     } else {
         m / POW10[(-exp) as usize]
     };
-    Some(if neg { -v } else { v })
+    (Some(if neg { -v } else { v }), i)
 }
 
 #[cfg(test)]
@@ -362,6 +417,33 @@ mod tests {
             ]
         );
         assert_eq!(lx.first_comma, Some(Pos::new(1, 4)));
+    }
+
+    #[test]
+    fn stream_values_match_tokens() {
+        let t = "1.5 -0 2e3,abc 1e999\n.5 5. 12345678901234567890123";
+        let mut lx = Lexer::new(t, 0, 1, 0, 80);
+        let mut got = vec![];
+        while let Some((tok, v)) = lx.next_number() {
+            assert_eq!(
+                v.map(f64::to_bits),
+                parse_number(tok.text).map(f64::to_bits)
+            );
+            got.push(tok.text);
+        }
+        assert_eq!(
+            got,
+            [
+                "1.5",
+                "-0",
+                "2e3",
+                "abc",
+                "1e999",
+                ".5",
+                "5.",
+                "12345678901234567890123"
+            ]
+        );
     }
 
     proptest! {

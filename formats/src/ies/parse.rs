@@ -8,7 +8,7 @@
 //! Counts from the file are never trusted for allocation: each is checked against
 //! [`MAX_COUNT`], and vectors reserve at most what the bytes left in the file could hold.
 
-use super::lex::{Lexer, Token, parse_number};
+use super::lex::{Lexer, Token};
 use super::{IesFile, IesVersion, Keyword, PhotometricType, Tilt, TiltData, Units};
 use crate::diag::{ParseError, Parsed, Pos, Warning};
 use crate::text::{self, LineIter, column_of, pos_at};
@@ -502,16 +502,29 @@ impl<'a> Stream<'a> {
 
     /// The next token as a finite number. `what` names it for messages ("vertical angle 3
     /// of 19"); `ended` gives the message when the file ends here.
-    #[inline]
+    #[inline(always)]
     fn number(
         &mut self,
         what: impl Fn() -> String,
         ended: impl Fn() -> String,
     ) -> Result<(f64, Token<'a>), ParseError> {
-        let Some(tok) = self.lx.next_token() else {
+        if let Some(found) = self.lx.next_plain() {
+            return Ok(found);
+        }
+        self.number_slow(what, ended)
+    }
+
+    /// [`Stream::number`] for tokens that are not plain decimals, and for the end of file.
+    #[inline(never)]
+    fn number_slow(
+        &mut self,
+        what: impl Fn() -> String,
+        ended: impl Fn() -> String,
+    ) -> Result<(f64, Token<'a>), ParseError> {
+        let Some((tok, value)) = self.lx.next_number() else {
             return Err(self.eof(ended()));
         };
-        match parse_number(tok.text) {
+        match value {
             Some(v) if v.is_finite() => Ok((v, tok)),
             Some(_) => Err(ParseError::new(
                 tok.pos(self.text),
