@@ -1,4 +1,12 @@
 //! All integration tests, in one binary (one link step).
 
+mod catalog;
+mod cli_basic;
+mod fit;
+mod formats_gonio;
 mod formats_ies;
+mod formats_ldt;
+mod photometry;
+mod plot;
+mod scene;
 mod util;
