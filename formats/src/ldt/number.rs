@@ -89,40 +89,42 @@ pub(crate) fn parse_number(tok: &str) -> Result<Number, NumberError> {
 }
 
 /// The shape nearly every value in real files has, `[-+]digits[.digits]` with at most 15
-/// significant digits, scanned in one pass; `None` sends anything else to the nom grammar.
+/// digits, scanned in one pass; `None` sends anything else to the nom grammar.
 /// (A test checks that both give the same answers.)
 #[inline]
 fn simple(b: &[u8]) -> Option<Number> {
-    let (negative, rest) = match b.first()? {
-        b'-' => (true, &b[1..]),
-        b'+' => (false, &b[1..]),
-        _ => (false, b),
+    let (negative, mut i) = match b.first()? {
+        b'-' => (true, 1),
+        b'+' => (false, 1),
+        _ => (false, 0),
     };
+    let n = b.len();
+    // Wrapping arithmetic: a mantissa too long to be exact is rejected below anyway.
     let mut mantissa: u64 = 0;
-    let mut digits = 0u32;
-    let mut any = false;
-    let mut frac_len: usize = 0;
-    let mut sep: Option<u8> = None;
-    for &c in rest {
-        match c {
-            b'0'..=b'9' => {
-                any = true;
-                if sep.is_some() {
-                    frac_len += 1;
-                }
-                if mantissa != 0 || c != b'0' {
-                    digits += 1;
-                    if digits > 15 {
-                        return None;
-                    }
-                    mantissa = mantissa * 10 + u64::from(c - b'0');
-                }
-            }
-            b'.' | b',' if sep.is_none() => sep = Some(c),
-            _ => return None,
-        }
+    let int_start = i;
+    while i < n && b[i].is_ascii_digit() {
+        mantissa = mantissa
+            .wrapping_mul(10)
+            .wrapping_add(u64::from(b[i] - b'0'));
+        i += 1;
     }
-    if !any || frac_len > 22 {
+    let int_len = i - int_start;
+    let mut sep = None;
+    let mut frac_len = 0;
+    if i < n && (b[i] == b'.' || b[i] == b',') {
+        sep = Some(b[i]);
+        i += 1;
+        let frac_start = i;
+        while i < n && b[i].is_ascii_digit() {
+            mantissa = mantissa
+                .wrapping_mul(10)
+                .wrapping_add(u64::from(b[i] - b'0'));
+            i += 1;
+        }
+        frac_len = i - frac_start;
+    }
+    // Leading zeros count as digits here, which only sends more tokens to the grammar.
+    if i != n || int_len + frac_len == 0 || int_len + frac_len > 15 {
         return None;
     }
     let v = mantissa as f64 / POW10[frac_len];

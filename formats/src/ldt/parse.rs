@@ -259,7 +259,7 @@ fn read_file(r: &mut Reader<'_>) -> Result<(LdtFile, u32), ParseError> {
                 )
             })?;
             if v < 0.0 && negative.is_none() {
-                negative = tail.last_pos();
+                negative = Some(tail.last_pos());
             }
             row.push(v);
         }
@@ -375,10 +375,9 @@ fn read_angles(
     let mut out: Vec<f64> = Vec::with_capacity(n);
     for i in 0..n {
         let v = r.tail_number(tail, || format!("{what} {} of {n}", i + 1))?;
-        let pos = tail.last_pos().unwrap_or(Pos::new(1, 1));
         if !(0.0..=max).contains(&v) {
             return Err(ParseError::new(
-                pos,
+                tail.last_pos(),
                 format!("{what} {} of {n}: {v} degrees is outside 0-{max}", i + 1),
             ));
         }
@@ -386,7 +385,7 @@ fn read_angles(
             && v <= prev
         {
             return Err(ParseError::new(
-                pos,
+                tail.last_pos(),
                 format!(
                     "{what} {} of {n}: {v} degrees does not increase from {prev} \
                      (angles must be strictly increasing; is the count right?)",
@@ -683,6 +682,7 @@ impl<'a> Reader<'a> {
     }
 
     /// The next number of the numeric tail.
+    #[inline]
     fn tail_number<'t>(
         &mut self,
         tail: &mut Tail<'t>,
@@ -739,7 +739,8 @@ struct Tail<'a> {
     line_start: usize,
     /// A line end was crossed since the last token (or nothing was read yet).
     fresh_line: bool,
-    last: Option<Token<'a>>,
+    /// Where the last token started: byte offset, line, and that line's start.
+    last: (usize, u32, usize),
     /// The first line that held more than one value.
     multi: Option<Pos>,
 }
@@ -752,7 +753,7 @@ impl<'a> Tail<'a> {
             line,
             line_start: offset,
             fresh_line: true,
-            last: None,
+            last: (offset, line, offset),
             multi: None,
         }
     }
@@ -768,6 +769,7 @@ impl<'a> Tail<'a> {
         )
     }
 
+    #[inline]
     fn next_token(&mut self) -> Option<Token<'a>> {
         let b = self.text.as_bytes();
         let mut i = self.at;
@@ -812,12 +814,14 @@ impl<'a> Tail<'a> {
             self.multi = Some(self.pos_of(&tok));
         }
         self.fresh_line = false;
-        self.last = Some(tok);
+        self.last = (start, tok.line, tok.line_start);
         Some(tok)
     }
 
-    fn last_pos(&self) -> Option<Pos> {
-        self.last.map(|t| self.pos_of(&t))
+    /// Position of the last token read.
+    fn last_pos(&self) -> Pos {
+        let (start, line, line_start) = self.last;
+        Pos::new(line, text::column_of(self.text, line_start, start))
     }
 
     /// Number of the last line, once the scan has reached the end of the text.
