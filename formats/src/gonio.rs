@@ -184,7 +184,6 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
         .has_headers(false)
         .flexible(true)
         .trim(csv::Trim::All)
-        .comment(Some(b'#'))
         .from_reader(&src.as_bytes()[base..]);
     let mut records = rdr.records();
 
@@ -247,6 +246,23 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
         }
         if rec.len() == 1 && rec[0].is_empty() {
             continue; // a blank line
+        }
+        if rec[0].starts_with('#') {
+            // A comment; but a known key here would be silently ignored, so refuse it.
+            let body = raw.trim_start().trim_start_matches('#');
+            if let Some((key, _)) = body.split_once(':')
+                && KEYS.contains(&key.trim())
+            {
+                return Err(ParseError::new(
+                    Pos::new(line_no, column_of(raw, key.trim())),
+                    format!(
+                        "metadata '{}' after the header row (line {header_line}); \
+                         metadata lines come before it",
+                        key.trim()
+                    ),
+                ));
+            }
+            continue;
         }
         if rec.len() != width {
             let col = if rec.len() > width {
@@ -568,6 +584,15 @@ mod tests {
         let e = parse(bad.as_bytes()).unwrap_err();
         assert_eq!(e.pos, Pos::new(8, 10));
         assert!(e.message.contains("runs over a line end"), "{e}");
+        let late = SAMPLE.replace(
+            "0,10,9.85,,\n",
+            "0,10,9.85,,\n# note, mid-run\n# meter_factor: 2\n",
+        );
+        let e = parse(late.as_bytes()).unwrap_err();
+        assert_eq!(e.pos, Pos::new(11, 3));
+        assert!(e.message.contains("after the header row (line 7)"), "{e}");
+        let ok = SAMPLE.replace("0,10,9.85,,\n", "0,10,9.85,,\n# note, mid-run\n");
+        assert_eq!(parse(ok.as_bytes()).unwrap().value.readings[2].line, 11);
         let bad = SAMPLE.replace("0,10,9.85", "0,190,9.85");
         assert!(
             parse(bad.as_bytes())
