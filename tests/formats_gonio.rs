@@ -330,3 +330,25 @@ proptest! {
         prop_assert_eq!(without_lines(back.value), log);
     }
 }
+
+/// Replays whatever the fuzzer left in formats/fuzz (git-ignored; empty on a fresh
+/// checkout): each input reads or fails, never panics, and what reads round-trips.
+#[test]
+fn fuzz_corpus_and_artifacts_replay() {
+    let fuzz = crate::util::root().join("formats/fuzz");
+    let mut n = 0;
+    for dir in ["corpus/gonio", "artifacts/gonio"] {
+        let Ok(entries) = std::fs::read_dir(fuzz.join(dir)) else {
+            continue;
+        };
+        for e in entries {
+            let bytes = std::fs::read(e.unwrap().path()).unwrap();
+            if let Ok(p) = gonio::parse(&bytes) {
+                let back = gonio::parse(gonio::write(&p.value).as_bytes()).expect("re-read");
+                assert_eq!(without_lines(back.value), without_lines(p.value));
+            }
+            n += 1;
+        }
+    }
+    eprintln!("replayed {n} gonio fuzz inputs");
+}

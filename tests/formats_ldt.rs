@@ -509,3 +509,26 @@ fn invalid_fixtures_fail_with_line_column_and_field() {
         assert!(e.message.contains(words), "{file}: {e}");
     }
 }
+
+/// Replays whatever the fuzzer left in formats/fuzz (corpus and crash artifacts; both are
+/// git-ignored, so on a fresh checkout this reads nothing): each input reads or fails,
+/// never panics, and what reads writes back to the same record.
+#[test]
+fn fuzz_corpus_and_artifacts_replay() {
+    let fuzz = crate::util::root().join("formats/fuzz");
+    let mut n = 0;
+    for dir in ["corpus/ldt", "artifacts/ldt"] {
+        let Ok(entries) = std::fs::read_dir(fuzz.join(dir)) else {
+            continue;
+        };
+        for e in entries {
+            let bytes = std::fs::read(e.unwrap().path()).unwrap();
+            if let Ok(p) = ldt::parse(&bytes) {
+                let back = ldt::parse(ldt::write(&p.value).as_bytes()).expect("re-read");
+                assert_eq!(back.value, p.value);
+            }
+            n += 1;
+        }
+    }
+    eprintln!("replayed {n} LDT fuzz inputs");
+}
