@@ -203,3 +203,141 @@ fn validate_reports_and_strict_fails_on_warnings() {
     assert_eq!(v["ok"], serde_json::Value::Bool(false));
     let _ = candela(&["--version"]);
 }
+
+#[test]
+fn tilt_file_is_read_next_to_the_ies_file_and_a_missing_one_is_an_error() {
+    let dir = test_dir("cli_tilt");
+    std::fs::create_dir_all(dir.join("sub")).unwrap();
+    let ies = "IESNA:LM-63-2002\r\n[TEST] t\r\n[TESTLAB] l\r\n[ISSUEDATE] d\r\n[MANUFAC] m\r\n\
+               TILT=lamp.tlt\r\n1 1000 1 3 1 1 2 0 0 0\r\n1 1 10\r\n0 45 90\r\n0\r\n100 50 0\r\n";
+    std::fs::write(dir.join("sub/a.ies"), ies).unwrap();
+    let o = candela_in(&dir, &["convert", "sub/a.ies", "-o", "a.json"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        stderr(&o),
+        "sub/a.ies: error: TILT file 'lamp.tlt' not found (named on line 6)\n"
+    );
+    assert!(!dir.join("a.json").exists());
+    std::fs::write(
+        dir.join("sub/lamp.tlt"),
+        "1\r\n3\r\n0 45 90\r\n1 0.9 0.8\r\n",
+    )
+    .unwrap();
+    let o = candela_in(&dir, &["info", "--json", "sub/a.ies"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["tilt"]["pairs"], 3);
+    assert_eq!(v["tilt"]["file"], "lamp.tlt");
+    let o = candela_in(
+        &dir,
+        &["convert", "sub/a.ies", "-o", "a.json", "--depfile", "a.d"],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let dep = std::fs::read_to_string(dir.join("a.d")).unwrap();
+    assert!(
+        dep.contains("sub/a.ies") && dep.contains("sub/lamp.tlt"),
+        "{dep}"
+    );
+    // the JSON dump keeps the tilt data, and IES output writes it inline
+    let o = candela_in(&dir, &["convert", "a.json", "-o", "b.ies"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(dir.join("b.ies")).unwrap();
+    assert!(text.contains("TILT=INCLUDE"), "{text}");
+}
+
+/// Every file under `fixtures/<dir>/invalid`.
+fn invalid_fixtures(dir: &str) -> Vec<std::path::PathBuf> {
+    let d = crate::util::fixture(&format!("{dir}/invalid"));
+    let mut v: Vec<_> = std::fs::read_dir(&d)
+        .unwrap_or_else(|e| panic!("{}: {e}", d.display()))
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_file() && !p.extension().is_some_and(|e| e == "md" || e == "py"))
+        .collect();
+    v.sort();
+    v
+}
+
+fn check_invalid(dir: &str) {
+    let out_dir = test_dir(&format!("cli_invalid_{dir}"));
+    let files = invalid_fixtures(dir);
+    assert!(!files.is_empty());
+    let mut bad = Vec::new();
+    for f in files {
+        let rel = f
+            .strip_prefix(crate::util::root())
+            .unwrap()
+            .to_str()
+            .unwrap()
+            .to_string();
+        let out = out_dir.join("out.json");
+        for args in [
+            vec!["convert", rel.as_str(), "-o", out.to_str().unwrap()],
+            vec!["info", rel.as_str()],
+        ] {
+            let o = candela(&args);
+            let err = stderr(&o);
+            let lines: Vec<&str> = err.lines().collect();
+            let located = lines.len() == 1
+                && lines[0]
+                    .strip_prefix(&format!("{rel}:"))
+                    .and_then(|rest| {
+                        let mut it = rest.splitn(3, ':');
+                        let line = it.next()?.parse::<u32>().ok()?;
+                        let col = it.next()?.parse::<u32>().ok()?;
+                        Some(line > 0 && col > 0 && it.next()?.starts_with(" error: "))
+                    })
+                    .unwrap_or(false);
+            if o.status.code() != Some(1) || !located || out.exists() || err.contains("panicked") {
+                bad.push(format!("{args:?}: exit {:?}: {err}", o.status.code()));
+            }
+            let _ = std::fs::remove_file(&out);
+        }
+    }
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}
+
+#[test]
+fn invalid_ldt_fixtures_give_one_located_error_and_no_output() {
+    check_invalid("ldt");
+}
+
+#[test]
+fn quirky_but_valid_ldt_fixtures_are_read() {
+    let d = crate::util::fixture("ldt");
+    let mut files: Vec<_> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "ldt"))
+        .collect();
+    files.sort();
+    assert!(!files.is_empty());
+    for f in files {
+        let o = candela(&["info", "--json", "--quiet", f.to_str().unwrap()]);
+        assert!(o.status.success(), "{}: {}", f.display(), stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert!(v["flux_lm"].as_f64().unwrap() >= 0.0, "{}", f.display());
+    }
+}
+
+#[test]
+fn invalid_ies_fixtures_give_one_located_error_and_no_output() {
+    check_invalid("ies");
+}
+
+#[test]
+fn quirky_but_valid_ies_fixtures_are_read() {
+    let d = crate::util::fixture("ies");
+    let mut files: Vec<_> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e.eq_ignore_ascii_case("ies")))
+        .collect();
+    files.sort();
+    assert!(!files.is_empty());
+    for f in files {
+        let o = candela(&["info", "--json", "--quiet", f.to_str().unwrap()]);
+        assert!(o.status.success(), "{}: {}", f.display(), stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert!(v["flux_lm"].as_f64().unwrap() >= 0.0, "{}", f.display());
+    }
+}

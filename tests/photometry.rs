@@ -678,3 +678,5 @@ fn ldt_length_lies_along_c90_and_maps_to_ies_width() {
         (300.0, 0.0)
     );
 }
+
+mod corpus;

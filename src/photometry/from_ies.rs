@@ -105,12 +105,7 @@ fn info_of(f: &IesFile) -> LuminaireInfo {
         lamp_count: f.lamp_count,
         lamp: kw("LAMP"),
         input_watts: (f.input_watts > 0.0).then_some(f.input_watts),
-        luminous_shape: ies_shape(
-            f.version,
-            f.width * scale,
-            f.length * scale,
-            f.height * scale,
-        ),
+        luminous_shape: ies_shape(f, scale),
         keywords: f
             .keywords
             .iter()

@@ -1,92 +1,113 @@
 //! The luminous opening, decoded from IES signed dimensions or LDT millimetres.
 
-use candela_formats::ies::IesVersion;
+use candela_formats::ies::{IesFile, IesShape};
 
 use super::LuminousShape;
 
 /// Metres per foot.
 pub const FOOT_M: f64 = 0.3048;
 
-/// Decode IES record A 8-10 (width along C90, length along C0, height; signed, already in
-/// metres). The sign code differs by edition (formats.md 1.8): LM-63-2002/2019 mark round
-/// shapes with negative width *and* length; 1986/1991/1995 mark a round opening with a
-/// negative width and a zero length, the diameter being |width|.
-pub fn ies_shape(version: IesVersion, width: f64, length: f64, height: f64) -> LuminousShape {
-    let old = matches!(
-        version,
-        IesVersion::Lm63_1986 | IesVersion::Lm63_1991 | IesVersion::Lm63_1995
-    );
-    let (w, l, h) = (width.abs(), length.abs(), height.abs());
-    let sign = |x: f64| {
-        if x > 0.0 {
-            1
-        } else if x < 0.0 {
-            -1
-        } else {
-            0
-        }
-    };
-    if old && width < 0.0 && length == 0.0 {
-        // 1995 round encoding: diameter = |width|.
-        return match sign(height) {
-            0 => LuminousShape::Ellipse {
-                length_m: w,
-                width_m: w,
-            },
-            1 => LuminousShape::VerticalCylinder {
-                length_m: w,
-                width_m: w,
-                height_m: h,
-            },
-            _ => LuminousShape::Ellipsoid {
-                length_m: w,
-                width_m: w,
-                height_m: h,
-            },
+/// The luminous opening of an IES record, in metres. The sign code (which differs between
+/// LM-63-1995 and -2002, formats.md 1.8) is decoded by the reader
+/// ([`IesFile::luminous_shape`]); here the decoded shape is scaled to metres and put in
+/// candela's frame (length along C0 = the 0-180 plane, width along C90).
+pub fn ies_shape(f: &IesFile, metres_per_unit: f64) -> LuminousShape {
+    use IesShape as S;
+    let other =
+        |length_m: f64, width_m: f64, height_m: f64, description: &str| LuminousShape::Other {
+            length_m,
+            width_m,
+            height_m,
+            description: description.to_string(),
         };
-    }
-    let other = |description: &str| LuminousShape::Other {
-        length_m: l,
-        width_m: w,
-        height_m: h,
-        description: description.to_string(),
-    };
-    match (sign(width), sign(length), sign(height)) {
-        (0, 0, 0) => LuminousShape::Point,
-        (1, 1, 0) => LuminousShape::Rectangle {
-            length_m: l,
-            width_m: w,
+    match f.luminous_shape().scaled(metres_per_unit) {
+        S::Point => LuminousShape::Point,
+        S::Rectangle { width, length } => LuminousShape::Rectangle {
+            length_m: length,
+            width_m: width,
         },
-        (1, 1, 1) => LuminousShape::Box {
-            length_m: l,
-            width_m: w,
-            height_m: h,
+        S::Box {
+            width,
+            length,
+            height,
+        } => LuminousShape::Box {
+            length_m: length,
+            width_m: width,
+            height_m: height,
         },
-        (-1, -1, 0) => LuminousShape::Ellipse {
-            length_m: l,
-            width_m: w,
+        S::Disk { diameter } => LuminousShape::Ellipse {
+            length_m: diameter,
+            width_m: diameter,
         },
-        (-1, -1, 1) => LuminousShape::VerticalCylinder {
-            length_m: l,
-            width_m: w,
-            height_m: h,
+        S::Ellipse { width, length } => LuminousShape::Ellipse {
+            length_m: length,
+            width_m: width,
         },
-        (-1, -1, -1) => LuminousShape::Ellipsoid {
-            length_m: l,
-            width_m: w,
-            height_m: h,
+        S::VerticalCylinder { diameter, height } => LuminousShape::VerticalCylinder {
+            length_m: diameter,
+            width_m: diameter,
+            height_m: height,
         },
-        (-1, 1, -1) => other("horizontal cylinder along the photometric horizontal (C90)"),
-        (1, -1, -1) => {
-            other("horizontal cylinder along C0 (perpendicular to the photometric horizontal)")
+        S::VerticalEllipticCylinder {
+            width,
+            length,
+            height,
+        } => LuminousShape::VerticalCylinder {
+            length_m: length,
+            width_m: width,
+            height_m: height,
+        },
+        S::Sphere { diameter } => LuminousShape::Ellipsoid {
+            length_m: diameter,
+            width_m: diameter,
+            height_m: diameter,
+        },
+        S::Ellipsoid {
+            width,
+            length,
+            height,
+        } => LuminousShape::Ellipsoid {
+            length_m: length,
+            width_m: width,
+            height_m: height,
+        },
+        S::HorizontalCylinderAlongLength { diameter, length } => {
+            other(length, diameter, diameter, HCYL_C0)
         }
-        (-1, 0, -1) => other("vertical disk facing the photometric horizontal"),
-        _ => other("unrecognised sign combination of width, length and height"),
+        S::HorizontalEllipticCylinderAlongLength {
+            width,
+            length,
+            height,
+        } => other(length, width, height, HCYL_C0),
+        S::HorizontalCylinderAlongWidth { diameter, width } => {
+            other(diameter, width, diameter, HCYL_C90)
+        }
+        S::HorizontalEllipticCylinderAlongWidth {
+            width,
+            length,
+            height,
+        } => other(length, width, height, HCYL_C90),
+        S::VerticalDisk { diameter } => other(0.0, diameter, diameter, VDISK),
+        S::VerticalEllipse { width, height } => other(0.0, width, height, VDISK),
+        S::Unknown {
+            width,
+            length,
+            height,
+        } => other(
+            length.abs(),
+            width.abs(),
+            height.abs(),
+            "unrecognised sign combination of width, length and height",
+        ),
     }
 }
 
+const HCYL_C0: &str = "horizontal cylinder along C0 (the 0-180 plane, the photometric horizontal)";
+const HCYL_C90: &str = "horizontal cylinder along C90 (the 90-270 plane)";
+const VDISK: &str = "vertical disk facing the photometric horizontal";
+
 /// The signed IES (width, length, height) in metres that LM-63-2002/2019 use for a shape.
-/// Returns `None` for shapes the sign code cannot express exactly.
+/// The flag is false for shapes the sign code cannot express (written as a bounding box).
 pub fn ies_signed_2002(shape: &LuminousShape) -> (f64, f64, f64, bool) {
     match shape {
         LuminousShape::Point => (0.0, 0.0, 0.0, true),
@@ -113,11 +134,11 @@ pub fn ies_signed_2002(shape: &LuminousShape) -> (f64, f64, f64, bool) {
             height_m,
             description,
         } => {
-            if description.starts_with("horizontal cylinder along the photometric") {
+            if description == HCYL_C0 {
                 (-width_m, *length_m, -height_m, true)
-            } else if description.starts_with("horizontal cylinder along C0") {
+            } else if description == HCYL_C90 {
                 (*width_m, -length_m, -height_m, true)
-            } else if description.starts_with("vertical disk") {
+            } else if description == VDISK {
                 (-width_m, 0.0, -height_m, true)
             } else {
                 (*width_m, *length_m, *height_m, false)
