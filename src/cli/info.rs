@@ -25,12 +25,13 @@ pub struct Args {
     pub json: bool,
 }
 
-/// Load and report one file; warnings (reader, conversion, consistency) go with it.
-pub fn report_of(l: &Loaded) -> InfoReport {
+/// Report one loaded file, with every warning (reader, conversion, consistency checks).
+pub fn report_of(l: &Loaded) -> (InfoReport, Vec<candela_formats::Warning>) {
     let m = metrics(&l.distribution);
     let mut warnings = l.warnings.clone();
     warnings.extend(validate::check(&l.distribution, &m));
-    info_report(&l.display.to_string_lossy(), &l.distribution, &m, &warnings)
+    let r = info_report(&l.display.to_string_lossy(), &l.distribution, &m, &warnings);
+    (r, warnings)
 }
 
 fn opt(x: Option<f64>, decimals: usize, unit: &str) -> String {
@@ -166,10 +167,11 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     for path in &args.inputs {
         match load(path) {
             Ok(l) => {
-                for w in &l.warnings {
+                let (r, warnings) = report_of(&l);
+                for w in &warnings {
                     ctx.warn(&l.format_warning(w));
                 }
-                reports.push(report_of(&l));
+                reports.push(r);
             }
             Err(e) => {
                 eprintln!("{e}");

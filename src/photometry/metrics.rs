@@ -9,7 +9,12 @@
 //! - beam and field angle: the IES definition, the full angle in a plane pair (C0-C180,
 //!   C90-C270) between the two directions where the intensity falls to 50 % (beam) or
 //!   10 % (field) of the maximum *of that plane pair*; crossings interpolated linearly
-//!   (exact for the interpolant). `None` when the curve never falls that low;
+//!   (exact for the interpolant). The angle spans the contiguous stretch above the
+//!   threshold that contains the peak, walking outward from it through C0 (or C90) on one
+//!   side and C180 (or C270) on the other: a batwing's central dip above 50 % is inside the
+//!   beam, a dip below it ends the beam at the peak's own lobe. A downlight whose data stop
+//!   at gamma 90 ends there (dark beyond). `None` when the curve never falls that low
+//!   before reaching the zenith;
 //! - CIE flux code (CIE 52, British Zonal zones with cones of pi/2, pi, 3 pi/2, 2 pi sr):
 //!   N1 = flux(0..41.41)/flux(0..90), N2 = flux(0..60)/flux(0..90), N3 = flux(0..75.52)/flux(0..90),
 //!   N4 = DFF, N5 = LOR, each x100 and rounded to an integer. N1-N3 are `None` without
