@@ -3,7 +3,7 @@
 
 use super::basis::{Domain, legendre_eval};
 use super::flux;
-use crate::photometry::{Distribution, IntensityModel, LuminaireInfo, Symmetry};
+use crate::photometry::{Distribution, IntensityModel, LuminaireInfo, SourceDetails, Symmetry};
 
 /// The fit of one plane's curve.
 #[derive(Debug, Clone, PartialEq)]
@@ -60,6 +60,8 @@ pub struct FittedDistribution {
     planes: Vec<PlaneFit>,
     symmetry: Symmetry,
     info: LuminaireInfo,
+    /// What the source file said beyond the intensities (for writing it back).
+    details: SourceDetails,
     /// The original angle grid, for writing the fit back as a table.
     grid_c_deg: Vec<f64>,
     grid_gamma_deg: Vec<f64>,
@@ -80,6 +82,7 @@ impl FittedDistribution {
             planes,
             symmetry: source.symmetry(),
             info: source.luminaire().clone(),
+            details: source.details().clone(),
             grid_c_deg: source.c_deg().to_vec(),
             grid_gamma_deg: source.gamma_deg().to_vec(),
             full_c_deg,
@@ -94,6 +97,7 @@ impl FittedDistribution {
         planes: Vec<PlaneFit>,
         symmetry: Symmetry,
         info: LuminaireInfo,
+        details: SourceDetails,
         grid_c_deg: Vec<f64>,
         grid_gamma_deg: Vec<f64>,
         full_c_deg: Vec<f64>,
@@ -104,6 +108,7 @@ impl FittedDistribution {
             planes,
             symmetry,
             info,
+            details,
             grid_c_deg,
             grid_gamma_deg,
             full_c_deg,
@@ -119,6 +124,10 @@ impl FittedDistribution {
     /// The symmetry completing the planes.
     pub fn symmetry(&self) -> Symmetry {
         self.symmetry
+    }
+    /// What the source file said beyond the intensities.
+    pub fn details(&self) -> &SourceDetails {
+        &self.details
     }
     /// The original C-planes, degrees.
     pub fn grid_c_deg(&self) -> &[f64] {
@@ -170,6 +179,7 @@ impl FittedDistribution {
             self.symmetry,
             info.clone(),
         )
+        .map(|d| d.with_details(self.details.clone()))
         .unwrap_or_else(|_| {
             Distribution::new(vec![0.0], vec![0.0], vec![0.0], Symmetry::Rotational, info)
                 .expect("one dark plane is valid")

@@ -5,6 +5,7 @@
 //! to x), `evaluation` (clamping and the dark tails), `symmetry`, `max_cd`,
 //! `flux_data_lm`, `flux_fit_lm`, `flux_difference_pct`, `grid` (`c_deg`, `gamma_deg`: the
 //! original angle grid), `luminaire` (header data, as the photometry JSON dump writes it),
+//! `details` (what the source file said beyond the intensities: type, TILT, header values),
 //! and `planes`: per fitted plane `c_deg`, `degree`, `peak_cd` (its largest measured intensity), `domain_deg` [lo, hi],
 //! `coefficients` (Legendre c_0..c_degree), `rms_cd`, `max_cd`, `rms_pct`, `max_pct`
 //! (% of `max_cd`), `condition` (null when infinite) and, only when asked for, `seconds`.
@@ -17,7 +18,7 @@ use serde::{Deserialize, Serialize};
 
 use super::basis::Domain;
 use super::fitted::{FittedDistribution, PlaneFit};
-use crate::photometry::{Distribution, IntensityModel, LuminaireInfo, Symmetry};
+use crate::photometry::{Distribution, IntensityModel, LuminaireInfo, SourceDetails, Symmetry};
 
 const ARTIFACT: &str = "fit";
 const BASIS: &str = "legendre";
@@ -63,6 +64,8 @@ struct FitJson {
     flux_difference_pct: f64,
     grid: Grid,
     luminaire: LuminaireInfo,
+    #[serde(default)]
+    details: SourceDetails,
     planes: Vec<PlaneJson>,
 }
 
@@ -116,6 +119,7 @@ pub fn to_json(fit: &FittedDistribution, with_seconds: bool) -> String {
             gamma_deg: fit.grid_gamma_deg().iter().map(|v| clean(*v)).collect(),
         },
         luminaire: IntensityModel::info(fit).clone(),
+        details: fit.details().clone(),
         planes: fit
             .planes()
             .iter()
@@ -236,6 +240,7 @@ pub fn from_json(text: &str) -> Result<FittedDistribution, FitJsonError> {
         planes,
         doc.symmetry,
         doc.luminaire,
+        doc.details,
         g.c_deg.clone(),
         g.gamma_deg.clone(),
         full_c_deg,
