@@ -164,8 +164,11 @@ fn check_never_negative_and_close(name: &str, f: &dyn Fn(f64) -> f64, tol_pct: f
         / peak;
     let max_pct = 100.0 * c.fit.max_cd / peak;
     println!(
-        "{name}: auto degree {}, domain {:?}, max error at samples {max_pct:.4}%, at midpoints {mid_pct:.4}% of peak, cond {:.1}, min {min}",
-        c.fit.degree, c.fit.domain, c.fit.condition
+        "{name}: auto degree {}, {} piece(s), domain {:?}, max error at samples {max_pct:.4}%, at midpoints {mid_pct:.4}% of peak, cond {:.1}, min {min}",
+        c.fit.degree,
+        c.fit.pieces.len(),
+        c.fit.domain(),
+        c.fit.condition
     );
     assert!(min >= 0.0);
     assert!(max_pct < tol_pct, "{name}: max error {max_pct}%");
@@ -251,7 +254,13 @@ fn degenerate_input_is_an_error_or_a_warning_never_nan() {
     assert!((c.fit.intensity_cd(10.0) - 2.0).abs() < 1e-12);
     // Auto on duplicates: still finite.
     let c = fit_curve(0.0, &g, &v, &FitOptions::default()).unwrap();
-    assert!(c.fit.coefficients.iter().all(|x| x.is_finite()));
+    assert!(
+        c.fit
+            .pieces
+            .iter()
+            .flat_map(|p| &p.coefficients)
+            .all(|x| x.is_finite())
+    );
     // NaN input is an error naming the sample.
     let e = fit_curve(0.0, &[0.0, 1.0], &[1.0, f64::NAN], &fixed(0)).unwrap_err();
     assert!(matches!(e, FitError::NonFinite { index: 1, .. }));
@@ -379,7 +388,7 @@ fn fit_json_reads_back_bit_for_bit_and_is_deterministic() {
     assert!(candela::fit::json::is_fit_json(&text));
     // Bad documents: errors, not panics.
     assert!(from_json("{").is_err());
-    let broken = text.replacen("\"degree\": ", "\"degree\": 1", 1);
+    let broken = text.replacen("\"coefficients\": [", "\"coefficients\": [1.0, ", 1);
     assert!(from_json(&broken).is_err());
 }
 
@@ -1046,4 +1055,13 @@ fn auto_fits_every_corpus_file() {
     let median = rows[rows.len() / 2].1;
     assert!(median < 1.0, "median worst-plane rms {median}%");
     assert!(rows.iter().all(|r| r.3 < 1e3), "condition number above 1e3");
+    // Measured against the data's own sample values and its interpolated flux.
+    assert!(
+        rows.iter().all(|r| r.0 < 10.0),
+        "a fit misses a sample by 10% of the peak"
+    );
+    assert!(
+        rows.iter().all(|r| r.4.abs() < 10.0),
+        "a fit's flux is 10% off the data's"
+    );
 }

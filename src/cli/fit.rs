@@ -112,12 +112,15 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         fitted.symmetry(),
         fixed(max_cd, 3)
     ));
-    out.push_str("  C_deg  degree     rms_cd  rms_%     max_cd  max_%  condition   seconds\n");
+    out.push_str(
+        "  C_deg  degree pieces     rms_cd  rms_%     max_cd  max_%  condition   seconds\n",
+    );
     for p in fitted.planes() {
         out.push_str(&format!(
-            "{:>7} {:>7} {:>10} {:>6} {:>10} {:>6} {:>10} {:>9}\n",
+            "{:>7} {:>7} {:>6} {:>10} {:>6} {:>10} {:>6} {:>10} {:>9}\n",
             fixed(p.c_deg, 1),
             p.degree,
+            p.pieces.len(),
             fixed(p.rms_cd, 3),
             pct(p.rms_cd, max_cd),
             fixed(p.max_cd, 3),

@@ -1,41 +1,77 @@
 //! `FittedDistribution`: per C-plane polynomials that answer the same queries as a
 //! [`Distribution`].
 
-use super::basis::{Domain, legendre_eval};
+use super::basis::Domain;
 use super::flux;
+use super::piecewise::Piece;
 use crate::photometry::{Distribution, IntensityModel, LuminaireInfo, SourceDetails, Symmetry};
 
-/// The fit of one plane's curve.
+/// The fit of one plane's curve: contiguous polynomial pieces from the first to the last
+/// measured angle ([`super::piecewise`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlaneFit {
     /// The plane, degrees.
     pub c_deg: f64,
-    /// Polynomial degree.
+    /// The pieces, gamma increasing, each starting where the previous ends.
+    pub pieces: Vec<Piece>,
+    /// Highest degree of the pieces.
     pub degree: usize,
-    /// The gamma range of the polynomial; the fit is 0 outside it.
-    pub domain: Domain,
-    /// Legendre coefficients c_0 .. c_degree on x = domain scaled to [-1, 1].
-    pub coefficients: Vec<f64>,
     /// RMS error over the plane's samples, cd.
     pub rms_cd: f64,
     /// Largest absolute error over the plane's samples, cd.
     pub max_cd: f64,
     /// The plane's largest measured intensity, cd.
     pub peak_cd: f64,
-    /// Condition number of the design matrix.
+    /// Largest condition number of the pieces' design matrices.
     pub condition: f64,
     /// Wall time of the fit, seconds (never written unless asked: it breaks determinism).
     pub seconds: f64,
 }
 
 impl PlaneFit {
-    /// The fitted intensity at `gamma_deg`: the polynomial clamped at 0 inside the domain,
-    /// 0 outside.
+    /// A plane fit from its pieces (errors and time still 0).
+    pub fn new(c_deg: f64, pieces: Vec<Piece>, peak_cd: f64) -> Self {
+        let degree = pieces.iter().map(|p| p.degree).max().unwrap_or(0);
+        let condition = pieces.iter().map(|p| p.condition).fold(1.0, f64::max);
+        PlaneFit {
+            c_deg,
+            pieces,
+            degree,
+            rms_cd: 0.0,
+            max_cd: 0.0,
+            peak_cd,
+            condition,
+            seconds: 0.0,
+        }
+    }
+
+    /// The gamma range the pieces cover.
+    pub fn domain(&self) -> Domain {
+        match (self.pieces.first(), self.pieces.last()) {
+            (Some(a), Some(b)) => Domain {
+                lo_deg: a.domain.lo_deg,
+                hi_deg: b.domain.hi_deg,
+            },
+            _ => Domain {
+                lo_deg: 0.0,
+                hi_deg: 0.0,
+            },
+        }
+    }
+
+    /// The fitted intensity at `gamma_deg`: the piece's polynomial clamped at 0, and 0
+    /// outside the measured range.
     pub fn intensity_cd(&self, gamma_deg: f64) -> f64 {
-        if !self.domain.contains(gamma_deg) {
+        let d = self.domain();
+        if self.pieces.is_empty() || !d.contains(gamma_deg) {
             return 0.0;
         }
-        let v = legendre_eval(&self.coefficients, self.domain.to_x(gamma_deg));
+        let i = self
+            .pieces
+            .partition_point(|p| p.domain.lo_deg <= gamma_deg)
+            .max(1)
+            - 1;
+        let v = self.pieces[i].raw_cd(gamma_deg);
         if v > 0.0 && v.is_finite() { v } else { 0.0 }
     }
 

@@ -6,9 +6,12 @@
 //! `flux_data_lm`, `flux_fit_lm`, `flux_difference_pct`, `grid` (`c_deg`, `gamma_deg`: the
 //! original angle grid), `luminaire` (header data, as the photometry JSON dump writes it),
 //! `details` (what the source file said beyond the intensities: type, TILT, header values),
-//! and `planes`: per fitted plane `c_deg`, `degree`, `peak_cd` (its largest measured intensity), `domain_deg` [lo, hi],
-//! `coefficients` (Legendre c_0..c_degree), `rms_cd`, `max_cd`, `rms_pct`, `max_pct`
-//! (% of `max_cd`), `condition` (null when infinite) and, only when asked for, `seconds`.
+//! and `planes`: per fitted plane `c_deg`, `degree` (the highest of its pieces), `peak_cd`
+//! (its largest measured intensity), `pieces` (contiguous, gamma increasing: each with
+//! `domain_deg` [lo, hi], `degree`, `coefficients` (Legendre c_0..c_degree on that domain)
+//! and `condition`), `rms_cd`, `max_cd`, `rms_pct`, `max_pct` (% of `max_cd`),
+//! `condition` (the largest of its pieces; null when infinite) and, only when asked for,
+//! `seconds`.
 //!
 //! Coefficients are written with full precision (shortest representation that reads back
 //! to the same f64), so a read fit evaluates bit for bit like the written one. `-0` is
@@ -18,12 +21,13 @@ use serde::{Deserialize, Serialize};
 
 use super::basis::Domain;
 use super::fitted::{FittedDistribution, PlaneFit};
+use super::piecewise::Piece;
 use crate::photometry::{Distribution, IntensityModel, LuminaireInfo, SourceDetails, Symmetry};
 
 const ARTIFACT: &str = "fit";
 const BASIS: &str = "legendre";
-const VARIABLE: &str = "x = 2 (gamma_deg - domain_deg[0]) / (domain_deg[1] - domain_deg[0]) - 1; I = sum_k coefficients[k] P_k(x)";
-const EVALUATION: &str = "I is clamped at 0 cd; I = 0 outside domain_deg; planes interpolated linearly in C after symmetry folding";
+const VARIABLE: &str = "per piece: x = 2 (gamma_deg - domain_deg[0]) / (domain_deg[1] - domain_deg[0]) - 1; I = sum_k coefficients[k] P_k(x)";
+const EVALUATION: &str = "the piece whose domain holds gamma (the later one at a shared end); I clamped at 0 cd; I = 0 outside the pieces; planes interpolated linearly in C after symmetry folding";
 
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -34,12 +38,20 @@ struct Grid {
 
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+struct PieceJson {
+    domain_deg: [f64; 2],
+    degree: usize,
+    coefficients: Vec<f64>,
+    condition: Option<f64>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct PlaneJson {
     c_deg: f64,
     degree: usize,
     peak_cd: f64,
-    domain_deg: [f64; 2],
-    coefficients: Vec<f64>,
+    pieces: Vec<PieceJson>,
     rms_cd: f64,
     max_cd: f64,
     rms_pct: f64,
@@ -127,8 +139,16 @@ pub fn to_json(fit: &FittedDistribution, with_seconds: bool) -> String {
                 c_deg: clean(p.c_deg),
                 degree: p.degree,
                 peak_cd: clean(p.peak_cd),
-                domain_deg: [clean(p.domain.lo_deg), clean(p.domain.hi_deg)],
-                coefficients: p.coefficients.iter().map(|c| clean(*c)).collect(),
+                pieces: p
+                    .pieces
+                    .iter()
+                    .map(|q| PieceJson {
+                        domain_deg: [clean(q.domain.lo_deg), clean(q.domain.hi_deg)],
+                        degree: q.degree,
+                        coefficients: q.coefficients.iter().map(|c| clean(*c)).collect(),
+                        condition: q.condition.is_finite().then_some(q.condition),
+                    })
+                    .collect(),
                 rms_cd: clean(p.rms_cd),
                 max_cd: clean(p.max_cd),
                 rms_pct: pct(p.rms_cd, max_cd),
@@ -195,43 +215,55 @@ pub fn from_json(text: &str) -> Result<FittedDistribution, FitJsonError> {
     let mut planes = Vec::with_capacity(doc.planes.len());
     for (i, p) in doc.planes.iter().enumerate() {
         let bad = |what: String| whole(format!("planes[{i}] (C{}): {what}", p.c_deg));
-        if p.coefficients.len() != p.degree + 1 {
-            return Err(bad(format!(
-                "degree {} needs {} coefficients, found {}",
-                p.degree,
-                p.degree + 1,
-                p.coefficients.len()
-            )));
-        }
-        if p.coefficients.iter().any(|c| !c.is_finite()) {
-            return Err(bad("a coefficient is not finite".into()));
-        }
-        let [lo, hi] = p.domain_deg;
-        if !(0.0..=180.0).contains(&lo) || !(lo..=180.0).contains(&hi) {
-            return Err(bad(format!(
-                "domain_deg [{lo}, {hi}] is not inside [0, 180]"
-            )));
-        }
         if !g.c_deg.contains(&p.c_deg) {
             return Err(bad("not a plane of the grid".into()));
         }
         if i > 0 && p.c_deg <= doc.planes[i - 1].c_deg {
             return Err(bad("planes must be in increasing C".into()));
         }
-        planes.push(PlaneFit {
-            c_deg: p.c_deg,
-            degree: p.degree,
-            domain: Domain {
-                lo_deg: lo,
-                hi_deg: hi,
-            },
-            coefficients: p.coefficients.clone(),
-            rms_cd: p.rms_cd,
-            max_cd: p.max_cd,
-            peak_cd: p.peak_cd,
-            condition: p.condition.unwrap_or(f64::INFINITY),
-            seconds: p.seconds.unwrap_or(0.0),
-        });
+        if p.pieces.is_empty() {
+            return Err(bad("no pieces".into()));
+        }
+        let mut pieces = Vec::with_capacity(p.pieces.len());
+        for (k, q) in p.pieces.iter().enumerate() {
+            if q.coefficients.len() != q.degree + 1 {
+                return Err(bad(format!(
+                    "piece {k}: degree {} needs {} coefficients, found {}",
+                    q.degree,
+                    q.degree + 1,
+                    q.coefficients.len()
+                )));
+            }
+            if q.coefficients.iter().any(|c| !c.is_finite()) {
+                return Err(bad(format!("piece {k}: a coefficient is not finite")));
+            }
+            let [lo, hi] = q.domain_deg;
+            if !(0.0..=180.0).contains(&lo) || !(lo..=180.0).contains(&hi) {
+                return Err(bad(format!(
+                    "piece {k}: domain_deg [{lo}, {hi}] is not inside [0, 180]"
+                )));
+            }
+            if k > 0 && lo != p.pieces[k - 1].domain_deg[1] {
+                return Err(bad(format!(
+                    "piece {k} starts at {lo}, not where piece {} ends",
+                    k - 1
+                )));
+            }
+            pieces.push(Piece {
+                domain: Domain {
+                    lo_deg: lo,
+                    hi_deg: hi,
+                },
+                degree: q.degree,
+                coefficients: q.coefficients.clone(),
+                condition: q.condition.unwrap_or(f64::INFINITY),
+            });
+        }
+        let mut plane = PlaneFit::new(p.c_deg, pieces, p.peak_cd);
+        plane.rms_cd = p.rms_cd;
+        plane.max_cd = p.max_cd;
+        plane.seconds = p.seconds.unwrap_or(0.0);
+        planes.push(plane);
     }
     if planes.is_empty() {
         return Err(whole("no planes"));

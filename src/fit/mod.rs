@@ -10,18 +10,17 @@
 //! - **Clamped, not constrained.** A polynomial can dip below 0 cd next to a steep edge;
 //!   evaluation clamps it to 0 (errors are measured after clamping). A non-negativity
 //!   constrained solve would cost an iterative NNLS per plane for the same visible result.
-//! - **Piecewise at the dark tail.** Where a curve is exactly 0 over a run of angles at
-//!   either end (a downlight above 90 degrees, an uplight below; "0" meaning at most
-//!   [`DARK`] of the peak), the polynomial is fitted
-//!   only on the lit range (including the first dark sample, so it comes down to 0 there),
-//!   and the fit is exactly 0 beyond. One polynomial across that kink rings on both sides
-//!   of it; the two pieces do not. Curves lit everywhere get one polynomial.
+//! - **Piecewise where one polynomial rings** ([`piecewise`]): zero pieces on dark tails,
+//!   straight pieces across gaps in the angle grid, and (auto) a split at the worst sample
+//!   when that halves the held-out error, as at the cut-off of a road optic. Smooth curves
+//!   get one polynomial.
 
 pub mod basis;
 pub mod fitted;
 pub mod flux;
 pub mod json;
 pub mod lsq;
+pub mod piecewise;
 pub mod select;
 
 use std::time::Instant;
@@ -29,6 +28,7 @@ use std::time::Instant;
 use crate::photometry::Distribution;
 pub use basis::Domain;
 pub use fitted::{FittedDistribution, PlaneFit};
+pub use piecewise::Piece;
 
 /// Intensities at or below this fraction of a curve's peak count as dark when trimming
 /// dark tails (far below what any file stores: 1e-9 of 100 000 cd is 0.1 mcd).
@@ -134,8 +134,6 @@ pub struct FitWarning {
 pub struct CurveFit {
     /// The fit.
     pub fit: PlaneFit,
-    /// GCV score (RMS, cd) per degree 0..=max when the degree was chosen automatically.
-    pub gcv_rms_cd: Vec<f64>,
     /// Warnings.
     pub warnings: Vec<FitWarning>,
 }
@@ -204,81 +202,52 @@ pub fn fit_curve(
         });
     }
     let peak_cd = pairs.iter().map(|p| p.1).fold(0.0, f64::max);
-    // The lit range: from the last dark sample before the first lit one to the first dark
-    // sample after the last lit one (module docs: piecewise at the dark tail).
-    let mut lo = 0;
-    let mut hi = pairs.len() - 1;
-    if opt.trim_dark_tails && peak_cd > 0.0 {
-        let dark = DARK * peak_cd;
-        let first_lit = pairs.iter().position(|p| p.1 > dark).unwrap_or(0);
-        let last_lit = pairs.iter().rposition(|p| p.1 > dark).unwrap_or(hi);
-        lo = first_lit.saturating_sub(1);
-        hi = (last_lit + 1).min(hi);
-        let needed = match opt.degree {
-            DegreeChoice::Fixed(d) => d + 1,
-            DegreeChoice::Auto => 1,
-        };
-        if distinct_sorted(&angles[lo..=hi]) < needed {
-            lo = 0;
-            hi = pairs.len() - 1;
-        }
-    }
-    let domain = Domain {
-        lo_deg: pairs[lo].0,
-        hi_deg: pairs[hi].0,
+    let values: Vec<f64> = pairs.iter().map(|p| p.1).collect();
+    let mut notes = piecewise::Notes::default();
+    let pieces = piecewise::fit_pieces(&angles, &values, opt, &mut notes);
+    let range = |lo: f64, hi: f64| {
+        format!(
+            "gamma {}..{}",
+            crate::util::fixed(lo, 2),
+            crate::util::fixed(hi, 2)
+        )
     };
-    let x: Vec<f64> = pairs[lo..=hi].iter().map(|p| domain.to_x(p.0)).collect();
-    let b: Vec<f64> = pairs[lo..=hi].iter().map(|p| p.1).collect();
-    let fit_distinct = distinct_sorted(&angles[lo..=hi]);
-    let (degree, gcv_rms_cd) = match opt.degree {
-        DegreeChoice::Fixed(d) => (d, Vec::new()),
-        DegreeChoice::Auto => {
-            if fit_distinct < 3 {
-                // Cross-validation needs a spare sample beyond the coefficients.
-                if fit_distinct == 1 {
-                    warnings.push(FitWarning {
-                        c_deg,
-                        message: "a single gamma angle: fitted as a constant".into(),
-                    });
-                }
-                (fit_distinct - 1, Vec::new())
-            } else {
-                let max = opt.max_auto_degree.min(fit_distinct - 2);
-                select::auto_degree(&x, &b, max)
-            }
-        }
-    };
-    let solution = lsq::solve(&x, &b, degree);
-    if solution.rank_deficient {
+    for (lo, hi, cond) in notes.rank_deficient {
         warnings.push(FitWarning {
             c_deg,
             message: format!(
-                "degree {degree}: design matrix is rank deficient (condition {:.3e}); \
-                 solved by SVD with small singular values dropped",
-                solution.condition
+                "{}: design matrix is rank deficient (condition {cond:.3e}); solved by SVD \
+                 with small singular values dropped",
+                range(lo, hi)
             ),
         });
     }
-    if solution.condition > select::MAX_CONDITION && !solution.rank_deficient {
+    for (lo, hi, cond) in notes.ill_conditioned {
         warnings.push(FitWarning {
             c_deg,
             message: format!(
-                "degree {degree}: condition number {:.3e} (above {:.0e}); the fit may swing \
-                 between samples: lower --degree or use auto",
-                solution.condition,
+                "{}: condition number {cond:.3e} (above {:.0e}); the fit may swing between \
+                 samples: lower --degree or use auto",
+                range(lo, hi),
                 select::MAX_CONDITION
             ),
         });
     }
-    let swing = select::excursion(&solution.coefficients, &x, &b, peak_cd);
-    if swing > 0.0 {
+    for (lo, hi, swing) in notes.swinging {
         warnings.push(FitWarning {
             c_deg,
             message: format!(
-                "degree {degree}: between samples the fit leaves the range of its \
-                 neighbours by up to {}% of the peak",
+                "{}: between samples the fit leaves the range of its neighbours by up to \
+                 {}% of the peak",
+                range(lo, hi),
                 crate::util::fixed(100.0 * swing, 2)
             ),
+        });
+    }
+    if distinct == 1 {
+        warnings.push(FitWarning {
+            c_deg,
+            message: "a single gamma angle: fitted as a constant".into(),
         });
     }
     if peak_cd == 0.0 {
@@ -287,26 +256,12 @@ pub fn fit_curve(
             message: "the curve is 0 cd everywhere".into(),
         });
     }
-    let mut fit = PlaneFit {
-        c_deg,
-        degree,
-        domain,
-        coefficients: solution.coefficients,
-        rms_cd: 0.0,
-        max_cd: 0.0,
-        peak_cd,
-        condition: solution.condition,
-        seconds: 0.0,
-    };
-    let (rms, max) = fit.errors_cd(&angles, &pairs.iter().map(|p| p.1).collect::<Vec<_>>());
+    let mut fit = PlaneFit::new(c_deg, pieces, peak_cd);
+    let (rms, max) = fit.errors_cd(&angles, &values);
     fit.rms_cd = rms;
     fit.max_cd = max;
     fit.seconds = start.elapsed().as_secs_f64();
-    Ok(CurveFit {
-        fit,
-        gcv_rms_cd,
-        warnings,
-    })
+    Ok(CurveFit { fit, warnings })
 }
 
 /// Fit every stored plane of `d` (or the planes at the C angles in `planes`).
