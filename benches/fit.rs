@@ -1,6 +1,8 @@
 //! Error against run time of the polynomial fits: for each curve, degrees 1..N, the RMS and
 //! largest error (cd and % of peak), the largest condition number over the planes, and the
-//! best-of-several wall time of fitting all planes. Run: `cargo bench --bench fit`.
+//! best-of-five wall time of fitting all planes, on synthetic curves and corpus files;
+//! then what `auto` chose. Run: `cargo bench --bench fit` (`CANDELA_FIT_MAX_DEGREE=N`,
+//! default 40).
 
 use std::time::Instant;
 
@@ -106,12 +108,29 @@ fn table(name: &str, d: &Distribution, max_degree: usize) {
     }
 }
 
+/// A few real files of different shapes: asymmetric indoor, road, floodlight.
+fn corpus() -> Vec<(String, Distribution)> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/corpus");
+    [
+        "ies/cu-calc__6_indoor_asym360.IES",
+        "ies/eulumdat-rs__OutdoorRoadway_OS_8988-2022_03_AM01_60W_4000K.ies",
+        "ies/eulumdat-rs__Floodlight_12W_3000K_54deg.ies",
+        "ldt/eulumdat-rs__road_luminaire_variant.ldt",
+    ]
+    .iter()
+    .filter_map(|name| {
+        let loaded = candela::cli::load::load(&root.join(name)).ok()?;
+        Some((name.to_string(), loaded.distribution))
+    })
+    .collect()
+}
+
 fn main() {
     let max_degree: usize = std::env::var("CANDELA_FIT_MAX_DEGREE")
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(40);
-    for (name, d) in curves() {
+    for (name, d) in curves().into_iter().chain(corpus()) {
         table(&name, &d, max_degree);
     }
 }

@@ -82,15 +82,25 @@ pub fn auto_degree(x: &[f64], b: &[f64], max_degree: usize) -> (usize, Vec<f64>)
     let nested = held_out(x, b, max_degree);
     let peak = b.iter().map(|v| v.abs()).fold(0.0, f64::max);
     let raw: Vec<f64> = nested.degrees.iter().map(|h| h.gcv_rms).collect();
-    // Stability is checked lazily, best score first, since the SVD per degree costs.
-    let mut conditioned: Vec<Option<bool>> = vec![None; raw.len()];
+    // Adding a column never lowers sigma_max nor raises sigma_min (interlacing), so the
+    // condition number grows with the degree: find the last acceptable degree by bisection.
+    let (mut ok, mut bad) = (0usize, raw.len());
+    while bad - ok > 1 {
+        let mid = (ok + bad) / 2;
+        if nested.condition(mid) <= MAX_CONDITION {
+            ok = mid;
+        } else {
+            bad = mid;
+        }
+    }
+    let conditioned: Vec<Option<bool>> = (0..raw.len()).map(|k| Some(k <= ok)).collect();
     let mut contained: Vec<Option<bool>> = vec![None; raw.len()];
     for strict in [true, false] {
         let mut stable = |k: usize| -> bool {
             if !raw[k].is_finite() {
                 return false;
             }
-            let c = *conditioned[k].get_or_insert_with(|| nested.condition(k) <= MAX_CONDITION);
+            let c = conditioned[k] == Some(true);
             if !c || !strict {
                 return c;
             }
