@@ -1,0 +1,76 @@
+//! The key figures a datasheet shows, gathered from the photometry stage.
+
+use crate::photometry::{Distribution, LuminousShape, metrics};
+
+/// What a datasheet and the index show about a luminaire. `None` where the file does not
+/// say (no lamp flux for absolute photometry, no wattage) or a figure is undefined.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KeyFigures {
+    /// Luminaire flux, lm.
+    pub flux_lm: Option<f64>,
+    /// Rated lamp flux, lm (relative photometry only).
+    pub lamp_flux_lm: Option<f64>,
+    /// Light output ratio: luminaire flux over lamp flux, as a fraction.
+    pub lor: Option<f64>,
+    /// Maximum intensity, cd.
+    pub max_cd: f64,
+    /// Beam angle (50 % of the plane pair's maximum) in C0-C180 and C90-C270, degrees.
+    pub beam_angle_deg: [Option<f64>; 2],
+    /// Field angle (10 %) in C0-C180 and C90-C270, degrees.
+    pub field_angle_deg: [Option<f64>; 2],
+    /// Downward flux fraction.
+    pub dff: Option<f64>,
+    /// CIE flux code (five numbers).
+    pub cie_flux_code: Option<String>,
+    /// Input power, W.
+    pub input_watts: Option<f64>,
+    /// Luminaire flux per input watt, lm/W.
+    pub efficacy_lm_per_w: Option<f64>,
+    /// Shape of the luminous opening (`point`, `rectangle`, ...).
+    pub shape: &'static str,
+    /// Luminous opening: length along C0, width along C90, height; metres.
+    pub size_m: (f64, f64, f64),
+}
+
+fn shape_name(s: &LuminousShape) -> &'static str {
+    match s {
+        LuminousShape::Point => "point",
+        LuminousShape::Rectangle { .. } => "rectangle",
+        LuminousShape::Box { .. } => "box",
+        LuminousShape::Ellipse { .. } => "ellipse",
+        LuminousShape::VerticalCylinder { .. } => "vertical cylinder",
+        LuminousShape::Ellipsoid { .. } => "ellipsoid",
+        LuminousShape::Other { .. } => "other",
+    }
+}
+
+/// The key figures of a distribution.
+pub fn key_figures(dist: &Distribution) -> KeyFigures {
+    let info = dist.luminaire();
+    let lamp_flux_lm = info.lamp_flux_lm.filter(|f| f.is_finite() && *f > 0.0);
+    let input_watts = info.input_watts.filter(|w| w.is_finite() && *w > 0.0);
+    let m = metrics(dist);
+    let finite = |x: f64| Some(x).filter(|v| v.is_finite());
+    let flux_lm = finite(m.flux_lm);
+    let code = m.cie_flux_code;
+    let cie_flux_code = code.iter().any(Option::is_some).then(|| {
+        code.iter()
+            .map(|n| n.map(|v| v.to_string()).unwrap_or_else(|| "-".into()))
+            .collect::<Vec<_>>()
+            .join(" ")
+    });
+    KeyFigures {
+        flux_lm,
+        lamp_flux_lm,
+        lor: m.lor.filter(|v| v.is_finite()),
+        max_cd: m.max_intensity_cd,
+        beam_angle_deg: [m.beam_angle_deg.c0_c180, m.beam_angle_deg.c90_c270],
+        field_angle_deg: [m.field_angle_deg.c0_c180, m.field_angle_deg.c90_c270],
+        dff: m.dff.filter(|v| v.is_finite()),
+        cie_flux_code,
+        input_watts,
+        efficacy_lm_per_w: flux_lm.zip(input_watts).map(|(f, w)| f / w),
+        shape: shape_name(&info.luminous_shape),
+        size_m: info.luminous_shape.extent_m(),
+    }
+}
