@@ -165,8 +165,22 @@ pub fn load_as(path: &Path, format: Option<InputFormat>) -> Result<Loaded, CliEr
         }
         InputFormat::Json => {
             let decoded = text::decode(&bytes);
-            // PLUG-IN POINT (fit JSON): a dump whose `candela_artifact` is "fit" is a fitted
-            // model; the fit stage adds its reader here and returns its distribution.
+            // A fit.json is a fitted model: it loads as the fit sampled on its original grid.
+            if crate::fit::json::is_fit_json(&decoded.text) {
+                let f = crate::fit::json::from_json(&decoded.text).map_err(|e| {
+                    let pos = Pos::new(e.line.max(1) as u32, e.column.max(1) as u32);
+                    CliError::parse(&display, &ParseError::new(pos, e.message))
+                })?;
+                let distribution = f.to_distribution();
+                let warnings = decoded.warnings;
+                return Ok(Loaded {
+                    display,
+                    format,
+                    distribution,
+                    warnings,
+                    files_read,
+                });
+            }
             let d = dump::from_json(&decoded.text).map_err(|e| {
                 CliError::parse(
                     &display,
@@ -179,12 +193,19 @@ pub fn load_as(path: &Path, format: Option<InputFormat>) -> Result<Loaded, CliEr
             (d, decoded.warnings)
         }
         InputFormat::GonioCsv => {
-            // PLUG-IN POINT (goniophotometer logs): the gonio reader (formats::gonio) and
-            // its conversion to a Distribution (I = E r^2 / cos) land here.
-            return Err(CliError::in_file(
-                &display,
-                "goniophotometer logs (.csv) are not supported yet",
-            ));
+            use crate::photometry::from_gonio::{GonioError, GonioOptions, from_gonio};
+            let parsed = candela_formats::gonio::parse(&bytes).map_err(|e| parse_err(&e))?;
+            let conv = from_gonio(&(&parsed.value).into(), &GonioOptions::default()).map_err(
+                |e| match e {
+                    GonioError::Reading { line, message } => {
+                        CliError::parse(&display, &ParseError::new(Pos::new(line, 1), message))
+                    }
+                    e => CliError::in_file(&display, e),
+                },
+            )?;
+            let mut warnings = parsed.warnings;
+            warnings.extend(conv.warnings);
+            (conv.distribution, warnings)
         }
     };
     Ok(Loaded {
