@@ -327,4 +327,95 @@ fn pages_open_in_headless_chromium_without_console_errors() {
             assert!(out.join(&h).is_file(), "link {h} on {first} resolves");
         }
     }
+
+    // The real corpus: 84 rows, one failure, and a datasheet of a real file.
+    corpus_catalog(&dir, "corpus", "2");
+    let out = dir.join("corpus");
+    let (dom, console) = open_in_chromium(&exe, &out.join("index.html"), &dir.join("profile"));
+    assert!(console.is_empty(), "corpus index.html console: {console:?}");
+    assert_eq!(dom.matches("<tr class=\"luminaire\">").count(), 84);
+    assert_eq!(dom.matches("<tr class=\"failure\">").count(), 1);
+    let pages: Vec<String> = hrefs(&dom)
+        .into_iter()
+        .filter(|h| h.ends_with(".html"))
+        .collect();
+    assert_eq!(pages.len(), 84);
+    assert!(pages.iter().all(|p| out.join(p).is_file()));
+    let (page, console) = open_in_chromium(&exe, &out.join(&pages[0]), &dir.join("profile"));
+    assert!(console.is_empty(), "{} console: {console:?}", pages[0]);
+    assert!(page.contains("<h2>Key figures</h2>") && page.matches("<svg").count() == 2);
+}
+
+/// The corpus (84 files) plus a truncated IES file in a folder of its own.
+fn corpus_catalog(dir: &Path, out: &str, threads: &str) -> std::process::Output {
+    let bad = dir.join("bad");
+    std::fs::create_dir_all(&bad).unwrap();
+    std::fs::write(
+        bad.join("truncated.ies"),
+        "IESNA:LM-63-2002\n[TEST] x\nTILT=NONE\n1 1000 1 3 1\n",
+    )
+    .unwrap();
+    let corpus = crate::util::fixture("corpus");
+    let args = [
+        "catalog",
+        corpus.to_str().unwrap(),
+        "bad",
+        "-o",
+        out,
+        "--threads",
+        threads,
+    ];
+    candela_in(dir, &args)
+}
+
+#[test]
+fn the_corpus_catalog_has_a_row_per_file_and_the_same_bytes_at_1_and_2_threads() {
+    let dir = test_dir("catalog_corpus");
+    let one = corpus_catalog(&dir, "one", "1");
+    let stderr = String::from_utf8_lossy(&one.stderr);
+    assert_eq!(one.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("bad/truncated.ies:"),
+        "the failure is named: {stderr}"
+    );
+    corpus_catalog(&dir, "two", "2");
+    let files = snapshot(&dir.join("one"));
+    assert_eq!(
+        files,
+        snapshot(&dir.join("two")),
+        "same bytes at 1 and 2 threads"
+    );
+    assert_eq!(
+        files.len(),
+        2 * 84 + 2,
+        "a page and a summary per file, index, CSV"
+    );
+    let index = String::from_utf8(files["index.html"].clone()).unwrap();
+    assert_eq!(index.matches("<tr class=\"luminaire\">").count(), 84);
+    assert_eq!(index.matches("<tr class=\"failure\">").count(), 1);
+    assert!(index.contains("<td>bad/truncated.ies</td>"));
+    let csv = String::from_utf8(files["catalog.csv"].clone()).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 84 + 1);
+    // Every SVG in every page is well-formed on its own.
+    let mut svgs = 0;
+    for (name, bytes) in files.iter().filter(|(n, _)| n.ends_with(".html")) {
+        let text = std::str::from_utf8(bytes).unwrap();
+        for part in text.split("<svg").skip(1) {
+            let end = part.find("</svg>").expect("closed svg") + "</svg>".len();
+            crate::plot::well_formed(&format!("<svg{}", &part[..end]));
+            svgs += 1;
+        }
+        assert!(
+            !text.contains("NaN") && !text.contains(">nan<"),
+            "{name} holds NaN"
+        );
+    }
+    assert_eq!(svgs, 84 * 3, "two per datasheet, one per index row");
+    let abs = crate::util::root().to_string_lossy().into_owned();
+    for (name, bytes) in &files {
+        assert!(
+            !String::from_utf8_lossy(bytes).contains(&abs),
+            "{name} holds {abs}"
+        );
+    }
 }

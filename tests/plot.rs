@@ -350,3 +350,90 @@ fn the_upper_half_is_drawn_only_when_there_is_up_light() {
         );
     }
 }
+
+/// The farthest curve pixel from the centre on one side (more than 3 px off the vertical
+/// axis, inside the outer ring: the legend shares the colours).
+fn reach(
+    pix: &tiny_skia::Pixmap,
+    lay: &candela::plot::PolarLayout,
+    f: fn(tiny_skia::PremultipliedColorU8) -> f64,
+    right: bool,
+) -> f64 {
+    colored(pix, f)
+        .iter()
+        .filter(|(x, _, w)| {
+            *w > 0.5
+                && if right {
+                    *x > lay.cx + 3.0
+                } else {
+                    *x < lay.cx - 3.0
+                }
+        })
+        .map(|(x, y, _)| (x - lay.cx).hypot(y - lay.cy))
+        .filter(|d| *d < lay.radius_px + 10.0)
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn real_asymmetric_files_draw_c0_and_c90_on_the_right() {
+    // Every corpus file whose halves differ: predicted reach of each half from the data,
+    // measured reach from the pixels.
+    let mut checked = 0;
+    let mut dirs: Vec<_> = ["ies", "ldt"]
+        .iter()
+        .flat_map(|d| std::fs::read_dir(crate::util::fixture("corpus").join(d)).unwrap())
+        .map(|e| e.unwrap().path())
+        .collect();
+    dirs.sort();
+    for path in dirs {
+        let Ok(loaded) = candela::cli::load::load(&path) else {
+            continue;
+        };
+        let d = loaded.distribution;
+        if d.symmetry() == Symmetry::Rotational {
+            continue;
+        }
+        let opts = options(&d, vec![PlanePair::C0_C180, PlanePair::C90_C270]);
+        let c = curves(&d);
+        let lay = polar_layout(&c, &opts);
+        let gammas: Vec<f64> = (0..=lay.range_deg as usize).map(|g| g as f64).collect();
+        // Predicted: the farthest point of the half more than `off` px off the axis. Pixels
+        // more than 3 px off come from path points more than 2 px off (the stroke is 2 px
+        // wide), so the measurement lies between the predictions for 4 and 2 px.
+        let predict = |c_deg: f64, right: bool, off: f64| -> f64 {
+            gammas
+                .iter()
+                .map(|&g| {
+                    let (x, y) = lay.point(d.intensity_cd(c_deg, g) * opts.scale.per_cd, g, right);
+                    (x - lay.cx, y - lay.cy)
+                })
+                .filter(|(x, _)| x.abs() > off)
+                .map(|(x, y)| x.hypot(y))
+                .fold(0.0, f64::max)
+        };
+        let pix = render(&polar_svg(&c, &opts));
+        for (c_deg, f) in [(0.0, orange as fn(_) -> f64), (90.0, blue as fn(_) -> f64)] {
+            let right = (predict(c_deg, true, 4.0), predict(c_deg, true, 2.0));
+            let left = (
+                predict(c_deg + 180.0, false, 4.0),
+                predict(c_deg + 180.0, false, 2.0),
+            );
+            if (right.0 - left.0).abs() < 0.15 * lay.radius_px {
+                continue;
+            }
+            let (got_r, got_l) = (reach(&pix, &lay, f, true), reach(&pix, &lay, f, false));
+            let name = path.file_name().unwrap().to_string_lossy();
+            let within = |got: f64, (lo, hi): (f64, f64)| got > lo - 1.5 && got < hi + 1.5;
+            assert!(
+                within(got_r, right) && within(got_l, left),
+                "{name} C{c_deg}: right {got_r:.1} px (data {right:.1?}), left {got_l:.1} px (data {left:.1?})"
+            );
+            checked += 1;
+        }
+    }
+    assert!(
+        checked >= 5,
+        "only {checked} asymmetric plane pairs in the corpus"
+    );
+    eprintln!("{checked} asymmetric plane pairs checked on their sides");
+}

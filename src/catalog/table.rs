@@ -105,14 +105,22 @@ pub fn catalog_csv(sheets: &[Sheet], failures: &[Failure]) -> String {
     out
 }
 
-/// One RFC 4180 record: fields with a comma, quote or line break are quoted, quotes
-/// doubled; records end with `\n`.
+/// One RFC 4180 record: fields with a comma or quote are quoted, quotes doubled; records
+/// end with `\n`. Line breaks inside fields (multi-line names and keywords) become spaces,
+/// so one line is one record for line-based tools.
 fn csv_record<'a>(out: &mut String, fields: impl Iterator<Item = &'a str>) {
     for (i, f) in fields.enumerate() {
         if i > 0 {
             out.push(',');
         }
-        if f.contains([',', '"', '\n', '\r']) {
+        let flat: String;
+        let f = if f.contains(['\n', '\r']) {
+            flat = f.replace("\r\n", " ").replace(['\n', '\r'], " ");
+            flat.as_str()
+        } else {
+            f
+        };
+        if f.contains([',', '"']) {
             out.push('"');
             out.push_str(&f.replace('"', "\"\""));
             out.push('"');
