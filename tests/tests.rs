@@ -2,8 +2,11 @@
 
 mod catalog;
 mod cli_basic;
+mod fit;
 mod formats_gonio;
+mod formats_ies;
 mod formats_ldt;
 mod photometry;
 mod plot;
+mod scene;
 mod util;

@@ -199,10 +199,15 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
     for (i, name) in header.iter().enumerate() {
         let pos = Pos::new(header_line, field_column(header_raw, i));
         let Some(k) = COLUMNS.iter().position(|c| c.eq_ignore_ascii_case(name)) else {
+            let hint = if name.contains([';', '\t']) {
+                "; the separator is a comma"
+            } else {
+                ""
+            };
             return Err(ParseError::new(
                 pos,
                 format!(
-                    "unknown column '{name}' (the columns are {})",
+                    "unknown column '{name}' (the columns are {}{hint})",
                     COLUMNS.join(", ")
                 ),
             ));
@@ -234,6 +239,12 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
     for rec in records {
         let rec = rec.map_err(|e| csv_error(&e, line_base))?;
         let (line_no, raw) = line_at(rec.position());
+        if let Some(i) = rec.iter().position(|f| f.contains(['\r', '\n'])) {
+            return Err(ParseError::new(
+                Pos::new(line_no, field_column(raw, i)),
+                "a quoted field runs over a line end; a reading is one line",
+            ));
+        }
         if rec.len() == 1 && rec[0].is_empty() {
             continue; // a blank line
         }
@@ -530,6 +541,12 @@ mod tests {
             e.message.starts_with("unknown column 'incidnce_deg'"),
             "{e}"
         );
+        let bad = SAMPLE.replace(
+            "c_deg,gamma_deg,lux,incidence_deg,timestamp",
+            "c_deg;gamma_deg;lux",
+        );
+        let e = parse(bad.as_bytes()).unwrap_err();
+        assert!(e.message.ends_with("; the separator is a comma)"), "{e}");
         let bad = SAMPLE.replace("c_deg,gamma_deg,lux,", "c_deg,gamma_deg,");
         let e = parse(bad.as_bytes()).unwrap_err();
         assert!(
@@ -544,6 +561,13 @@ mod tests {
         let e = parse(bad.as_bytes()).unwrap_err();
         assert_eq!(e.pos, Pos::new(8, 12));
         assert_eq!(e.message, "6 fields, but the header row (line 7) has 5");
+        let bad = SAMPLE.replace(
+            "0,0,10,0,2026-12-14T10:00:00",
+            "0,0,10,0,\"2026-12-14\n10:00\"",
+        );
+        let e = parse(bad.as_bytes()).unwrap_err();
+        assert_eq!(e.pos, Pos::new(8, 10));
+        assert!(e.message.contains("runs over a line end"), "{e}");
         let bad = SAMPLE.replace("0,10,9.85", "0,190,9.85");
         assert!(
             parse(bad.as_bytes())
