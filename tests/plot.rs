@@ -437,3 +437,54 @@ fn real_asymmetric_files_draw_c0_and_c90_on_the_right() {
     );
     eprintln!("{checked} asymmetric plane pairs checked on their sides");
 }
+
+#[test]
+fn cli_plot_overlays_a_fit_json_on_a_real_file() {
+    let dir = crate::util::test_dir("plot_fit");
+    let input = crate::util::fixture("corpus/ies/cu-calc__1_RAB_roadway_quadrant.IES");
+    let d = candela::cli::load::load(&input).unwrap().distribution;
+    let (fit, _) =
+        candela::fit::fit_distribution(&d, &candela::fit::FitOptions::default(), None).unwrap();
+    std::fs::write(
+        dir.join("fit.json"),
+        candela::fit::json::to_json(&fit, false),
+    )
+    .unwrap();
+    let inp = input.to_str().unwrap();
+    let args = [
+        "plot",
+        inp,
+        "--fit",
+        "fit.json",
+        "-o",
+        "fit.svg",
+        "--depfile",
+        "fit.d",
+    ];
+    let run = crate::util::candela_in(&dir, &args);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let svg = std::fs::read_to_string(dir.join("fit.svg")).unwrap();
+    well_formed(&svg);
+    // Markers at every measured angle of the drawn range, both halves, both pairs.
+    let opts = options(&d, vec![PlanePair::C0_C180, PlanePair::C90_C270]);
+    let lay = polar_layout(&curves(&d), &opts);
+    let shown = d
+        .gamma_deg()
+        .iter()
+        .filter(|g| **g <= lay.range_deg)
+        .count();
+    assert_eq!(svg.matches("r=\"2.20\" fill=").count(), 2 * 2 * shown);
+    assert!(svg.contains(">fit</text>"));
+    let dep = std::fs::read_to_string(dir.join("fit.d")).unwrap();
+    assert!(dep.contains("fit.json") && dep.contains("cu-calc__1_RAB_roadway_quadrant.IES"));
+    // A fit.json that is not one: a located error, exit 1.
+    std::fs::write(dir.join("bad.json"), "{\n  \"candela_artifact\": 3\n}\n").unwrap();
+    let run = crate::util::candela_in(&dir, &["plot", inp, "--fit", "bad.json", "-o", "x.svg"]);
+    assert_eq!(run.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&run.stderr).contains("bad.json:"));
+    assert!(!dir.join("x.svg").exists());
+}

@@ -1,10 +1,13 @@
 //! `candela plot`: one luminaire's polar or cartesian diagram as SVG.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use super::{CliError, Ctx};
 use crate::catalog::{default_planes, key_figures};
+use crate::fit::FittedDistribution;
+use crate::fit::json::from_json;
+use crate::photometry::IntensityModel;
 use crate::plot::{
     Curves, DiagramTitle, PlanePair, PlotOptions, Scale, Unit, cartesian_svg, polar_svg,
 };
@@ -55,6 +58,24 @@ pub struct Args {
     pub depfile: Option<PathBuf>,
 }
 
+/// Read a fit.json (from `candela fit`); its errors carry line and column.
+fn read_fit(path: &Path) -> Result<FittedDistribution, CliError> {
+    let text = std::fs::read_to_string(path).map_err(|e| CliError::io(path, &e))?;
+    from_json(&text).map_err(|e| {
+        if e.line > 0 {
+            CliError::failed(format!(
+                "{}:{}:{}: error: {}",
+                path.display(),
+                e.line,
+                e.column,
+                e.message
+            ))
+        } else {
+            CliError::in_file(path, &e.message)
+        }
+    })
+}
+
 /// Run `candela plot`.
 pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     let loaded = super::load::load(&args.input)?;
@@ -73,12 +94,10 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         Some(s) => PlanePair::parse_list(s).map_err(|e| CliError::usage(e.to_string()))?,
         None => default_planes(&dist),
     };
-    if args.fit.is_some() {
-        // TODO(merge): read fit.json into a FittedDistribution once the fit branch lands.
-        return Err(CliError::usage(
-            "--fit needs the fit stage, which this build does not have yet",
-        ));
-    }
+    let fitted = match &args.fit {
+        Some(path) => Some(read_fit(path)?),
+        None => None,
+    };
     let figures = key_figures(&dist);
     let name = if info.name.trim().is_empty() {
         args.input
@@ -101,7 +120,7 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     let curves = Curves {
         measured: &dist,
         measured_gamma_deg: dist.gamma_deg(),
-        fit: None,
+        fit: fitted.as_ref().map(|f| f as &dyn IntensityModel),
     };
     let svg = match args.kind {
         Kind::Polar => polar_svg(&curves, &opts),

@@ -103,8 +103,8 @@ pub fn cartesian_svg(curves: &Curves, opts: &PlotOptions) -> Result<String, Plot
         let mut builder = ChartBuilder::on(&root);
         if let (Some(t), false) = (&opts.title, opts.thumbnail) {
             builder.caption(
-                clean_text(&format!("{}: {}", ellipsize(&t.name, 48), t.figures())),
-                (FONT_FAMILY, 17),
+                clean_text(&format!("{}: {}", ellipsize(&t.name, 40), t.figures())),
+                (FONT_FAMILY, 15),
             );
         }
         builder

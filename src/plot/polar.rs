@@ -107,12 +107,12 @@ pub fn polar_svg(curves: &Curves, opts: &PlotOptions) -> String {
         svg.text_styled(
             lay.cx,
             16.0,
-            15.0,
+            14.0,
             Anchor::Middle,
             "#111111",
             "font-weight=\"bold\"",
-            // About 0.6 em per character at 15 px across 480 px.
-            &ellipsize(&t.name, 52),
+            // Bold capitals take about 0.75 em: 42 characters of 14 px fit 480 px.
+            &ellipsize(&t.name, 42),
         );
         svg.text(lay.cx, 36.0, 12.0, Anchor::Middle, &t.figures());
         svg.end_group();
