@@ -1,0 +1,598 @@
+//! The interreflection solvers.
+//!
+//! * **Progressive refinement** (Southwell shooting): the patch with the most unshot flux
+//!   shoots next, its form-factor row computed when first needed (and cached while memory
+//!   allows). With overshooting (Feda–Purgathofer) the shooter also sends what it will
+//!   receive from the patches still holding unshot light, `ρ_i Σ_j F_ij ΔB_j⁺`, keeping it
+//!   as negative unshot flux; this roughly halves the shots in bright rooms. Needs O(n)
+//!   memory; cost grows as 1/(1−ρ).
+//! * **Conjugate gradient** on the symmetric positive definite form
+//!   `(diag(A/ρ) − G) B = A E_direct` (G = A F, symmetric by reciprocity), Jacobi
+//!   preconditioned, all three channels in lockstep, on the cached dense matrix. It
+//!   converges in about ten iterations at any ρ up to 0.999.
+//!
+//! `Solver::Auto` takes conjugate gradient whenever the dense matrix fits the memory budget
+//! (the rows then cost the same as progressive refinement's, and stiff rooms converge in a
+//! handful of iterations rather than thousands of sweeps) and progressive refinement with
+//! overshooting otherwise.
+//!
+//! Error estimate (the `error:` stop rule): for shooting, unshot flux U is already part of
+//! the exitance and will still add `U ρ/(1−ρ)`; for CG the residual flux is not yet in the
+//! exitance and will add `U/(1−ρ)`. ρ is the area-weighted mean reflectance. The estimate is
+//! relative to the total exitance flux plus that remainder, worst channel.
+
+// Per-patch, per-channel arrays are walked in step; index loops say that most plainly.
+#![allow(clippy::needless_range_loop)]
+
+use std::time::Instant;
+
+use rayon::prelude::*;
+
+use super::direct::Direct;
+use super::geometry::Geometry;
+use super::result::{EnergyBalance, LogEntry, Radiosity, Work};
+use super::stop::{Checkpoint, Progress, StopReason, StopRule};
+use super::transport::{PairWork, matrix, row};
+
+/// Which solver to run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Solver {
+    /// Conjugate gradient when the matrix fits the budget, else progressive refinement.
+    Auto,
+    /// Progressive refinement (Southwell shooting).
+    Progressive,
+    /// Conjugate gradient on the cached matrix.
+    ConjugateGradient,
+}
+
+/// Solver settings.
+#[derive(Debug, Clone)]
+pub struct SolveOptions {
+    /// Which solver.
+    pub solver: Solver,
+    /// When to stop.
+    pub stop: StopRule,
+    /// Overshooting in progressive refinement.
+    pub overshoot: bool,
+    /// Memory for cached form factors (the dense CG matrix, or PR's row cache), bytes.
+    pub matrix_budget_bytes: usize,
+}
+
+impl Default for SolveOptions {
+    fn default() -> Self {
+        SolveOptions {
+            solver: Solver::Auto,
+            stop: StopRule::default_rule(),
+            overshoot: true,
+            matrix_budget_bytes: 1 << 30,
+        }
+    }
+}
+
+/// Why a solve cannot run.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SolveError {
+    /// A reflectance outside [0, 1): a closed room with ρ = 1 has no finite solution.
+    #[error(
+        "patch {patch} has reflectance {value}: reflectances must lie in [0, 1) (1 would never converge)"
+    )]
+    Reflectance {
+        /// Patch index.
+        patch: usize,
+        /// The value.
+        value: f64,
+    },
+    /// The mesh and the direct stage disagree.
+    #[error("the direct stage has {direct} patches, the mesh {mesh}")]
+    Mismatch {
+        /// Patches in the direct result.
+        direct: usize,
+        /// Patches in the mesh.
+        mesh: usize,
+    },
+}
+
+/// Run the interreflection stage. `reflectance` per patch and channel; `gate` is the
+/// render's histogram checkpoint, if any.
+pub fn solve(
+    geom: &Geometry,
+    reflectance: &[[f64; 3]],
+    direct: &Direct,
+    opts: &SolveOptions,
+    gate: Option<&mut dyn Checkpoint>,
+) -> Result<Radiosity, SolveError> {
+    let n = geom.len();
+    if direct.lux.len() != n || reflectance.len() != n {
+        return Err(SolveError::Mismatch {
+            direct: direct.lux.len(),
+            mesh: n,
+        });
+    }
+    for (i, r) in reflectance.iter().enumerate() {
+        if let Some(&v) = r.iter().find(|v| !(0.0..1.0).contains(*v)) {
+            return Err(SolveError::Reflectance { patch: i, value: v });
+        }
+    }
+    let direct_exitance: Vec<[f64; 3]> = direct
+        .lux
+        .iter()
+        .zip(reflectance)
+        .map(|(e, r)| std::array::from_fn(|c| r[c] * e))
+        .collect();
+    let lost_direct_lm = direct.emitted_lm - direct.incident_lm;
+    let base = Work {
+        direct_rays: direct.rays,
+        direct_samples: direct.samples,
+        ..Default::default()
+    };
+    let reflects = reflectance.iter().any(|r| r.iter().any(|&v| v > 0.0));
+    if !reflects || direct.incident_lm <= 0.0 {
+        // Nothing reflects (or nothing is lit): no form factor is needed.
+        let absorbed = direct.incident_lm;
+        let mut balance = EnergyBalance {
+            emitted_lm: direct.emitted_lm,
+            absorbed_lm: [0.0; 3],
+            unshot_lm: [0.0; 3],
+            lost_direct_lm,
+            lost_reflected_lm: [0.0; 3],
+        };
+        for c in 0..3 {
+            let reflected: f64 = (0..n)
+                .map(|i| direct_exitance[i][c] * geom.areas_m2[i])
+                .sum();
+            balance.absorbed_lm[c] = absorbed - reflected;
+            balance.lost_reflected_lm[c] = reflected;
+        }
+        return Ok(Radiosity {
+            exitance: direct_exitance.clone(),
+            direct_exitance,
+            direct_lux: direct.lux.clone(),
+            ambient: [0.0; 3],
+            log: Vec::new(),
+            balance,
+            work: base,
+            solver: "none",
+            stop_reason: StopReason::Exact,
+        });
+    }
+    let dense_bytes = n.saturating_mul(n).saturating_mul(8);
+    let use_cg = match opts.solver {
+        Solver::Auto => dense_bytes <= opts.matrix_budget_bytes,
+        Solver::Progressive => false,
+        Solver::ConjugateGradient => true,
+    };
+    let ctx = Ctx {
+        geom,
+        rho: reflectance,
+        direct_lux: &direct.lux,
+        direct_exitance: &direct_exitance,
+        emitted_lm: direct.emitted_lm,
+        lost_direct_lm,
+        rho_avg: rho_avg(geom, reflectance),
+    };
+    let mut out = if use_cg {
+        conjugate_gradient(&ctx, opts, gate)
+    } else {
+        progressive(&ctx, opts, gate)
+    };
+    out.work.direct_rays = base.direct_rays;
+    out.work.direct_samples = base.direct_samples;
+    Ok(out)
+}
+
+/// What both solvers share.
+struct Ctx<'a> {
+    geom: &'a Geometry,
+    rho: &'a [[f64; 3]],
+    direct_lux: &'a [f64],
+    direct_exitance: &'a [[f64; 3]],
+    emitted_lm: f64,
+    lost_direct_lm: f64,
+    rho_avg: [f64; 3],
+}
+
+fn rho_avg(geom: &Geometry, rho: &[[f64; 3]]) -> [f64; 3] {
+    let area: f64 = geom.areas_m2.iter().sum();
+    std::array::from_fn(|c| {
+        let s: f64 = rho.iter().zip(&geom.areas_m2).map(|(r, a)| r[c] * a).sum();
+        if area > 0.0 {
+            (s / area).min(0.999)
+        } else {
+            0.0
+        }
+    })
+}
+
+impl Ctx<'_> {
+    /// (unshot fraction, error estimate) from the absolute unshot flux per channel and the
+    /// current exitance; `already_in` is true for shooting (unshot light is already part of
+    /// the exitance).
+    fn progress(
+        &self,
+        unshot_abs: [f64; 3],
+        exitance: &[[f64; 3]],
+        already_in: bool,
+    ) -> (f64, f64) {
+        let mut uf: f64 = 0.0;
+        let mut err: f64 = 0.0;
+        for c in 0..3 {
+            let total: f64 = exitance
+                .iter()
+                .zip(&self.geom.areas_m2)
+                .map(|(b, a)| b[c] * a)
+                .sum();
+            let r = self.rho_avg[c];
+            let k = if already_in {
+                r / (1.0 - r)
+            } else {
+                1.0 / (1.0 - r)
+            };
+            let remaining = unshot_abs[c] * k;
+            if self.emitted_lm > 0.0 {
+                uf = uf.max(unshot_abs[c] / self.emitted_lm);
+            }
+            if total + remaining > 0.0 {
+                err = err.max(remaining / (total + remaining));
+            }
+        }
+        (uf, err)
+    }
+
+    fn ambient(&self, unshot: [f64; 3]) -> [f64; 3] {
+        let area: f64 = self.geom.areas_m2.iter().sum();
+        std::array::from_fn(|c| {
+            if area > 0.0 {
+                unshot[c] / area / (1.0 - self.rho_avg[c])
+            } else {
+                0.0
+            }
+        })
+    }
+}
+
+/// A form-factor row kept for later shots.
+type CachedRow = std::sync::Arc<Vec<(u32, f64)>>;
+
+fn pair_work_into(w: &PairWork, work: &mut Work) {
+    work.form_factor_rows += w.rows;
+    work.form_factor_pairs += w.pairs;
+    work.pairs_culled += w.culled;
+    work.pairs_visibility_tested += w.visibility_tested;
+    work.visibility_rays += w.rays;
+}
+
+fn progressive(ctx: &Ctx, opts: &SolveOptions, mut gate: Option<&mut dyn Checkpoint>) -> Radiosity {
+    let start = Instant::now();
+    let geom = ctx.geom;
+    let n = geom.len();
+    let area = &geom.areas_m2;
+    let mut b = ctx.direct_exitance.to_vec();
+    let mut unshot: Vec<[f64; 3]> = (0..n)
+        .map(|i| std::array::from_fn(|c| b[i][c] * area[i]))
+        .collect();
+    let mut absorbed = [0.0; 3];
+    let mut lost = [0.0; 3];
+    for i in 0..n {
+        for c in 0..3 {
+            absorbed[c] += (1.0 - ctx.rho[i][c]) * ctx.direct_lux[i] * area[i];
+        }
+    }
+    let mut cache: Vec<Option<CachedRow>> = vec![None; n];
+    let mut cached_bytes = 0usize;
+    let mut work = Work::default();
+    let mut log = Vec::new();
+    let check_every = (n as u64 / 32).clamp(1, 64);
+    let sweep = n.max(1) as u64;
+    let mut shots = 0u64;
+    let mut hist_ok: Option<bool> = None;
+    let reason = loop {
+        if shots.is_multiple_of(check_every) {
+            let ua: [f64; 3] = std::array::from_fn(|c| unshot.iter().map(|u| u[c].abs()).sum());
+            let (uf, err) = ctx.progress(ua, &b, true);
+            let p = Progress {
+                iteration: shots,
+                elapsed_s: start.elapsed().as_secs_f64(),
+                unshot_fraction: uf,
+                error_estimate: err,
+            };
+            if shots % sweep.max(check_every) < check_every || log.is_empty() {
+                log.push(LogEntry {
+                    iteration: p.iteration,
+                    elapsed_s: p.elapsed_s,
+                    unshot_fraction: uf,
+                    error_estimate: err,
+                });
+            }
+            if let Some(g) = gate.as_deref_mut()
+                && shots.is_multiple_of(sweep)
+            {
+                let u: [f64; 3] = std::array::from_fn(|c| unshot.iter().map(|u| u[c]).sum());
+                let amb = ctx.ambient(u);
+                let shown: Vec<[f64; 3]> = b
+                    .iter()
+                    .zip(ctx.rho)
+                    .map(|(x, r)| std::array::from_fn(|c| x[c] + r[c] * amb[c]))
+                    .collect();
+                hist_ok = Some(g.checkpoint(shots, &shown));
+            }
+            if let Some(r) = opts.stop.check(&p, hist_ok) {
+                if log.last().is_none_or(|l: &LogEntry| l.iteration != shots) {
+                    log.push(LogEntry {
+                        iteration: p.iteration,
+                        elapsed_s: p.elapsed_s,
+                        unshot_fraction: uf,
+                        error_estimate: err,
+                    });
+                }
+                break r;
+            }
+        }
+        // The shooter: most unshot flux (absolute, all channels); ties to the lower index.
+        let mut best = 0;
+        let mut best_v = -1.0;
+        for (i, u) in unshot.iter().enumerate() {
+            let v = u[0].abs() + u[1].abs() + u[2].abs();
+            if v > best_v {
+                best_v = v;
+                best = i;
+            }
+        }
+        if best_v <= 0.0 {
+            break StopReason::Exact;
+        }
+        let i = best;
+        let r = match &cache[i] {
+            Some(r) => r.clone(),
+            None => {
+                let (r, w) = row(geom, i);
+                pair_work_into(&w, &mut work);
+                let r = std::sync::Arc::new(r);
+                let bytes = r.len() * 16 + 32;
+                if cached_bytes + bytes <= opts.matrix_budget_bytes {
+                    cached_bytes += bytes;
+                    cache[i] = Some(r.clone());
+                }
+                r
+            }
+        };
+        let ai = area[i];
+        let mut shoot = unshot[i];
+        if opts.overshoot {
+            // What i would gather from the unshot light around it, sent ahead of time.
+            let mut over = [0.0; 3];
+            for &(j, g) in r.iter() {
+                let j = j as usize;
+                for c in 0..3 {
+                    let db = unshot[j][c] / area[j];
+                    if db > 0.0 {
+                        over[c] += g / ai * db;
+                    }
+                }
+            }
+            // Southwell over-relaxation: B = x + r, so i's own exitance does not change;
+            // the extra goes out now and comes back as negative unshot flux.
+            for c in 0..3 {
+                let o = ctx.rho[i][c] * over[c];
+                shoot[c] += o * ai;
+                unshot[i][c] = -o * ai;
+            }
+        } else {
+            unshot[i] = [0.0; 3];
+        }
+        let mut sum_f = 0.0;
+        for &(j, g) in r.iter() {
+            let j = j as usize;
+            let f = g / ai;
+            sum_f += f;
+            for c in 0..3 {
+                let flux = shoot[c] * f;
+                let rho = ctx.rho[j][c];
+                absorbed[c] += (1.0 - rho) * flux;
+                unshot[j][c] += rho * flux;
+                b[j][c] += rho * flux / area[j];
+            }
+        }
+        for c in 0..3 {
+            lost[c] += shoot[c] * (1.0 - sum_f);
+        }
+        shots += 1;
+    };
+    work.iterations = shots;
+    let u: [f64; 3] = std::array::from_fn(|c| unshot.iter().map(|u| u[c]).sum());
+    Radiosity {
+        ambient: ctx.ambient(u),
+        exitance: b,
+        direct_exitance: ctx.direct_exitance.to_vec(),
+        direct_lux: ctx.direct_lux.to_vec(),
+        log,
+        balance: EnergyBalance {
+            emitted_lm: ctx.emitted_lm,
+            absorbed_lm: absorbed,
+            unshot_lm: u,
+            lost_direct_lm: ctx.lost_direct_lm,
+            lost_reflected_lm: lost,
+        },
+        work,
+        solver: "progressive",
+        stop_reason: reason,
+    }
+}
+
+/// `y_i = Σ_j G_ij x_j` for three channels, rows in parallel, each row summed in order.
+fn gather(m: &[f64], n: usize, x: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    m.par_chunks(n.max(1))
+        .map(|row| {
+            let mut s = [0.0; 3];
+            for (g, xj) in row.iter().zip(x) {
+                if *g != 0.0 {
+                    s[0] += g * xj[0];
+                    s[1] += g * xj[1];
+                    s[2] += g * xj[2];
+                }
+            }
+            s
+        })
+        .collect()
+}
+
+fn conjugate_gradient(
+    ctx: &Ctx,
+    opts: &SolveOptions,
+    mut gate: Option<&mut dyn Checkpoint>,
+) -> Radiosity {
+    let start = Instant::now();
+    let geom = ctx.geom;
+    let n = geom.len();
+    let area = &geom.areas_m2;
+    let (m, pw) = matrix(geom);
+    let mut work = Work::default();
+    pair_work_into(&pw, &mut work);
+    let active = |i: usize, c: usize| ctx.rho[i][c] > 0.0;
+    // diag(A/ρ) for active unknowns; inactive ones (ρ = 0) are pinned at B = 0.
+    let diag: Vec<[f64; 3]> = (0..n)
+        .map(|i| {
+            std::array::from_fn(|c| {
+                if active(i, c) {
+                    area[i] / ctx.rho[i][c]
+                } else {
+                    1.0
+                }
+            })
+        })
+        .collect();
+    let apply = |x: &[[f64; 3]]| -> Vec<[f64; 3]> {
+        let g = gather(&m, n, x);
+        (0..n)
+            .map(|i| {
+                std::array::from_fn(|c| {
+                    if active(i, c) {
+                        diag[i][c] * x[i][c] - g[i][c]
+                    } else {
+                        x[i][c]
+                    }
+                })
+            })
+            .collect()
+    };
+    let rhs: Vec<[f64; 3]> = (0..n)
+        .map(|i| {
+            std::array::from_fn(|c| {
+                if active(i, c) {
+                    area[i] * ctx.direct_lux[i]
+                } else {
+                    0.0
+                }
+            })
+        })
+        .collect();
+    let mut x = ctx.direct_exitance.to_vec();
+    let ax = apply(&x);
+    let mut r: Vec<[f64; 3]> = (0..n)
+        .map(|i| std::array::from_fn(|c| rhs[i][c] - ax[i][c]))
+        .collect();
+    let mut z: Vec<[f64; 3]> = (0..n)
+        .map(|i| std::array::from_fn(|c| r[i][c] / diag[i][c]))
+        .collect();
+    let mut p = z.clone();
+    let dot = |a: &[[f64; 3]], b: &[[f64; 3]]| -> [f64; 3] {
+        let mut s = [0.0; 3];
+        for (u, v) in a.iter().zip(b) {
+            for c in 0..3 {
+                s[c] += u[c] * v[c];
+            }
+        }
+        s
+    };
+    let mut rz = dot(&r, &z);
+    let mut log = Vec::new();
+    let mut hist_ok = None;
+    let mut it = 0u64;
+    let flux_residual = |r: &[[f64; 3]]| -> [f64; 3] {
+        std::array::from_fn(|c| {
+            (0..n)
+                .map(|i| {
+                    if active(i, c) {
+                        (ctx.rho[i][c] * r[i][c]).abs()
+                    } else {
+                        0.0
+                    }
+                })
+                .sum()
+        })
+    };
+    let reason = loop {
+        let (uf, err) = ctx.progress(flux_residual(&r), &x, false);
+        let pr = Progress {
+            iteration: it,
+            elapsed_s: start.elapsed().as_secs_f64(),
+            unshot_fraction: uf,
+            error_estimate: err,
+        };
+        log.push(LogEntry {
+            iteration: it,
+            elapsed_s: pr.elapsed_s,
+            unshot_fraction: uf,
+            error_estimate: err,
+        });
+        if let Some(g) = gate.as_deref_mut() {
+            hist_ok = Some(g.checkpoint(it, &x));
+        }
+        if let Some(s) = opts.stop.check(&pr, hist_ok) {
+            break s;
+        }
+        if rz.iter().all(|v| *v <= 0.0) {
+            break StopReason::Exact;
+        }
+        let ap = apply(&p);
+        let pap = dot(&p, &ap);
+        let alpha: [f64; 3] =
+            std::array::from_fn(|c| if pap[c] > 0.0 { rz[c] / pap[c] } else { 0.0 });
+        for i in 0..n {
+            for c in 0..3 {
+                x[i][c] += alpha[c] * p[i][c];
+                r[i][c] -= alpha[c] * ap[i][c];
+                z[i][c] = r[i][c] / diag[i][c];
+            }
+        }
+        let rz_new = dot(&r, &z);
+        let beta: [f64; 3] =
+            std::array::from_fn(|c| if rz[c] > 0.0 { rz_new[c] / rz[c] } else { 0.0 });
+        for i in 0..n {
+            for c in 0..3 {
+                p[i][c] = z[i][c] + beta[c] * p[i][c];
+            }
+        }
+        rz = rz_new;
+        it += 1;
+    };
+    work.iterations = it;
+    // The balance from the final exitance: irradiance H A = A E + G B.
+    let g = gather(&m, n, &x);
+    let mut balance = EnergyBalance {
+        emitted_lm: ctx.emitted_lm,
+        lost_direct_lm: ctx.lost_direct_lm,
+        ..Default::default()
+    };
+    let col: Vec<f64> = m.par_chunks(n.max(1)).map(|row| row.iter().sum()).collect();
+    for i in 0..n {
+        for c in 0..3 {
+            let ha = area[i] * ctx.direct_lux[i] + g[i][c];
+            let rho = ctx.rho[i][c];
+            balance.absorbed_lm[c] += (1.0 - rho) * ha;
+            balance.unshot_lm[c] += rho * ha - x[i][c] * area[i];
+            // G is symmetric, so its row sums are its column sums.
+            balance.lost_reflected_lm[c] += x[i][c] * (area[i] - col[i]);
+        }
+    }
+    Radiosity {
+        ambient: ctx.ambient(balance.unshot_lm),
+        exitance: x,
+        direct_exitance: ctx.direct_exitance.to_vec(),
+        direct_lux: ctx.direct_lux.to_vec(),
+        log,
+        balance,
+        work,
+        solver: "conjugate-gradient",
+        stop_reason: reason,
+    }
+}
