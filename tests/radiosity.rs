@@ -581,3 +581,44 @@ fn same_bits_on_one_and_two_threads() {
         assert_eq!(a.work, b.work);
     }
 }
+
+#[test]
+fn grid_matches_patch_irradiance_and_dumps_read_back() {
+    let rho = 0.6;
+    let m = box_room(DVec3::new(3.0, 3.0, 3.0), 2.0, rho);
+    let l = [lum(isotropic(100.0), DVec3::new(1.2, 1.4, 2.0))];
+    let (g, r) = run(&m, &l, &SolveOptions::default());
+    // Floor patch 7 spans [0.5,1.0] × [0.5,1.0]: the mean of a fine grid over it is its
+    // irradiance B/ρ.
+    let i = 7;
+    let c = g.centroids[i];
+    assert!((c - DVec3::new(0.75, 0.75, 0.0)).length() < 1e-12);
+    let pts: Vec<DVec3> = (0..8)
+        .flat_map(|a| (0..8).map(move |b| (a, b)))
+        .map(|(a, b)| {
+            DVec3::new(
+                0.5 + (a as f64 + 0.5) / 16.0,
+                0.5 + (b as f64 + 0.5) / 16.0,
+                0.0,
+            )
+        })
+        .collect();
+    let (vals, rays) = candela::radiosity::grid::illuminance(&g, &l, &r, &pts, DVec3::Z);
+    assert_eq!(rays, 0);
+    let mean = vals.iter().map(|v| v.lux).sum::<f64>() / vals.len() as f64;
+    let want = r.exitance[i][0] / rho;
+    assert!(rel(mean, want) < 0.01, "{mean} vs {want}");
+    // Round trip through the dumps.
+    let dir = std::env::temp_dir().join(format!("candela-rad-dump-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    use candela::radiosity::dump;
+    std::fs::write(dir.join("radiosity.csv"), dump::radiosity_csv(&r, &m)).unwrap();
+    std::fs::write(dir.join("direct.csv"), dump::direct_csv(&r, &m)).unwrap();
+    std::fs::write(dir.join("convergence.csv"), dump::convergence_csv(&r.log)).unwrap();
+    let back = dump::from_dump(&dir, m.patches.len()).unwrap();
+    assert_eq!(back.exitance, r.exitance);
+    assert_eq!(back.direct_lux, r.direct_lux);
+    assert_eq!(back.log, r.log);
+    assert!(dump::from_dump(&dir, 3).is_err());
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -9,8 +9,10 @@
 
 pub mod bvh;
 pub mod direct;
+pub mod dump;
 pub mod form_factor;
 pub mod geometry;
+pub mod grid;
 pub mod luminaire;
 pub mod result;
 pub mod solve;

@@ -1,0 +1,117 @@
+//! Illuminance on calculation grids: direct from the luminaires plus the light reflected by
+//! every patch, `E_ind(p) = Σ_j M_j F(p → j) V(p, j)`.
+//!
+//! `F(p → j)` is Lambert's contour formula near the patch and Gauss points on it farther
+//! away (the same switches as the patch-to-patch kernels); visibility rays are cast only
+//! when an occluder comes near the segment from the point to the patch.
+
+// Patch arrays are walked in step by index.
+#![allow(clippy::needless_range_loop)]
+
+use glam::DVec3;
+use rayon::prelude::*;
+
+use super::direct::illuminance_at;
+use super::form_factor::{FAR_RATIO, FAR2_RATIO, point_to_polygon, sample_points};
+use super::geometry::Geometry;
+use super::luminaire::Luminaire;
+use super::result::{Radiosity, luminous};
+
+/// One grid point's result.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GridValue {
+    /// Where, m.
+    pub position: DVec3,
+    /// Total illuminance, lx.
+    pub lux: f64,
+    /// Its direct part, lx.
+    pub direct_lux: f64,
+}
+
+/// Illuminance at `points`, all with unit normal `normal`, and the rays cast.
+pub fn illuminance(
+    geom: &Geometry,
+    luminaires: &[Luminaire],
+    rad: &Radiosity,
+    points: &[DVec3],
+    normal: DVec3,
+) -> (Vec<GridValue>, u64) {
+    let m_lum: Vec<f64> = rad.exitance.iter().map(luminous).collect();
+    let out: Vec<(GridValue, u64)> = points
+        .par_iter()
+        .map(|&p| {
+            let (direct_lux, mut rays) = illuminance_at(geom, luminaires, p, normal, &[]);
+            let mut ind = 0.0;
+            for j in 0..geom.len() {
+                if m_lum[j] <= 0.0 {
+                    continue;
+                }
+                let (c, nj, size) = (geom.centroids[j], geom.normals[j], geom.diameters_m[j]);
+                if nj.dot(p - c) <= 0.0 {
+                    continue; // the point is behind the patch
+                }
+                let d = (c - p).length();
+                let f = if d > FAR_RATIO * size {
+                    let m = if d > FAR2_RATIO * size { 2 } else { 3 };
+                    sample_points(&geom.polys[j], m)
+                        .iter()
+                        .map(|&(q, w)| {
+                            let v = q - p;
+                            let r2 = v.length_squared();
+                            let (ca, cb) = (normal.dot(v), -nj.dot(v));
+                            if ca > 0.0 && cb > 0.0 {
+                                w * ca * cb / (std::f64::consts::PI * r2 * r2)
+                            } else {
+                                0.0
+                            }
+                        })
+                        .sum()
+                } else {
+                    point_to_polygon(p, normal, &geom.polys[j])
+                };
+                if f <= 0.0 {
+                    continue;
+                }
+                let mut vis = 1.0;
+                if let Some(bvh) = &geom.bvh
+                    && bvh.near_segment(p, c, 0.5 * size, &[j as u32])
+                {
+                    let pts = sample_points(&geom.polys[j], 2);
+                    let open = pts
+                        .iter()
+                        .filter(|(q, _)| !bvh.occluded(p, *q, &[j as u32]))
+                        .count();
+                    rays += pts.len() as u64;
+                    vis = open as f64 / pts.len() as f64;
+                }
+                ind += m_lum[j] * f * vis;
+            }
+            (
+                GridValue {
+                    position: p,
+                    lux: direct_lux + ind,
+                    direct_lux,
+                },
+                rays,
+            )
+        })
+        .collect();
+    let rays = out.iter().map(|x| x.1).sum();
+    (out.into_iter().map(|x| x.0).collect(), rays)
+}
+
+/// Average, minimum, maximum and uniformity (min / average) of grid values, lx.
+pub fn stats(values: &[GridValue]) -> (f64, f64, f64, f64) {
+    if values.is_empty() {
+        return (0.0, 0.0, 0.0, 0.0);
+    }
+    let sum: f64 = values.iter().map(|v| v.lux).sum();
+    let avg = sum / values.len() as f64;
+    let min = values.iter().map(|v| v.lux).fold(f64::INFINITY, f64::min);
+    let max = values
+        .iter()
+        .map(|v| v.lux)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let u = if avg > 0.0 { min / avg } else { 0.0 };
+    (avg, min, max, u)
+}
