@@ -191,53 +191,75 @@ pub fn diameter(poly: &[DVec3]) -> f64 {
         .fold(0.0_f64, f64::max)
 }
 
+/// A patch as the kernels see it, with its sample points computed once.
+#[derive(Debug, Clone, Copy)]
+pub struct PatchRef<'a> {
+    /// Corners, counter-clockwise from the front.
+    pub poly: &'a [DVec3],
+    /// Unit normal.
+    pub normal: DVec3,
+    /// Centroid (mean of the corners).
+    pub centroid: DVec3,
+    /// [`diameter`].
+    pub diameter: f64,
+    /// `sample_points(poly, 2)`.
+    pub samples2: &'a [(DVec3, f64)],
+    /// `sample_points(poly, 3)`.
+    pub samples3: &'a [(DVec3, f64)],
+}
+
 /// `A_i F_ij` between two planar polygons (counter-clockwise seen from their fronts) with
 /// unit normals, unoccluded: the exact double-contour form near, the far-field quadrature
 /// beyond [`FAR_RATIO`]. Symmetric in exact arithmetic; callers that need bit-exact
 /// reciprocity call it with the pair in a fixed order.
 pub fn coupling(pi: &[DVec3], ni: DVec3, pj: &[DVec3], nj: DVec3) -> f64 {
-    let ci = pi.iter().copied().sum::<DVec3>() / pi.len() as f64;
-    let cj = pj.iter().copied().sum::<DVec3>() / pj.len() as f64;
-    let size = diameter(pi).max(diameter(pj));
+    let mk = |p: &[DVec3]| (sample_points(p, 2), sample_points(p, 3));
+    let ((a2, a3), (b2, b3)) = (mk(pi), mk(pj));
+    let r = |poly, normal, s2, s3| PatchRef {
+        poly,
+        normal,
+        centroid: poly.iter().copied().sum::<DVec3>() / poly.len() as f64,
+        diameter: diameter(poly),
+        samples2: s2,
+        samples3: s3,
+    };
+    coupling_ref(&r(pi, ni, &a2, &a3), &r(pj, nj, &b2, &b3))
+}
+
+/// [`coupling`] on prepared patches.
+pub fn coupling_ref(a: &PatchRef, b: &PatchRef) -> f64 {
+    let size = a.diameter.max(b.diameter);
     if size <= 0.0 {
         return 0.0;
     }
-    let dist = (cj - ci).length();
+    let dist = (b.centroid - a.centroid).length();
     if dist > FAR2_RATIO * size {
-        return far_coupling_m(pi, ni, pj, nj, 2);
+        return far_samples(a.samples2, a.normal, b.samples2, b.normal);
     }
     if dist > FAR_RATIO * size {
-        return far_coupling_m(pi, ni, pj, nj, 3);
+        return far_samples(a.samples3, a.normal, b.samples3, b.normal);
     }
     // A patch small against its distance to the other's plane: integrate the exact
     // point-to-polygon kernel over it (the double contour would cancel its tiny edges).
-    let (di, dj) = (diameter(pi), diameter(pj));
-    let (small, ns, big, c_small, n_big, c_big) = if di <= dj {
-        (pi, ni, pj, ci, nj, cj)
+    let (small, big) = if a.diameter <= b.diameter {
+        (a, b)
     } else {
-        (pj, nj, pi, cj, ni, ci)
+        (b, a)
     };
-    if di.min(dj) < SMALL_RATIO * n_big.dot(c_small - c_big).abs() {
-        return sample_points(small, 3)
+    if small.diameter < SMALL_RATIO * big.normal.dot(small.centroid - big.centroid).abs() {
+        return small
+            .samples3
             .iter()
-            .map(|&(p, w)| w * point_to_polygon(p, ns, big))
+            .map(|&(p, w)| w * point_to_polygon(p, small.normal, big.poly))
             .sum();
     }
-    exact_coupling(pi, ni, pj, nj)
+    exact_coupling(a.poly, a.normal, b.poly, b.normal)
 }
 
-/// The far-field kernel: 2×2 Gauss points on each patch, `Σ w_a w_b cos_a cos_b / (π r²)`.
-pub fn far_coupling(pi: &[DVec3], ni: DVec3, pj: &[DVec3], nj: DVec3) -> f64 {
-    far_coupling_m(pi, ni, pj, nj, 2)
-}
-
-/// The far-field kernel with m×m Gauss points on each patch.
-pub fn far_coupling_m(pi: &[DVec3], ni: DVec3, pj: &[DVec3], nj: DVec3, m: usize) -> f64 {
-    let sa = sample_points(pi, m);
-    let sb = sample_points(pj, m);
+fn far_samples(sa: &[(DVec3, f64)], ni: DVec3, sb: &[(DVec3, f64)], nj: DVec3) -> f64 {
     let mut sum = 0.0;
-    for &(a, wa) in &sa {
-        for &(b, wb) in &sb {
+    for &(a, wa) in sa {
+        for &(b, wb) in sb {
             let d = b - a;
             let r2 = d.length_squared();
             let ca = ni.dot(d);
@@ -248,6 +270,16 @@ pub fn far_coupling_m(pi: &[DVec3], ni: DVec3, pj: &[DVec3], nj: DVec3, m: usize
         }
     }
     sum / PI
+}
+
+/// The far-field kernel: 2×2 Gauss points on each patch, `Σ w_a w_b cos_a cos_b / (π r²)`.
+pub fn far_coupling(pi: &[DVec3], ni: DVec3, pj: &[DVec3], nj: DVec3) -> f64 {
+    far_coupling_m(pi, ni, pj, nj, 2)
+}
+
+/// The far-field kernel with m×m Gauss points on each patch.
+pub fn far_coupling_m(pi: &[DVec3], ni: DVec3, pj: &[DVec3], nj: DVec3, m: usize) -> f64 {
+    far_samples(&sample_points(pi, m), ni, &sample_points(pj, m), nj)
 }
 
 /// The exact double-contour coupling, clipped to mutual front half-spaces.

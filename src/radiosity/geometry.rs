@@ -12,7 +12,7 @@ use std::collections::BTreeMap;
 use glam::DVec3;
 
 use super::bvh::Bvh;
-use super::form_factor::{diameter, sample_points};
+use super::form_factor::{PatchRef, diameter, sample_points};
 use crate::mesh::Mesh;
 
 /// Patch polygons, sizes and the occluder BVH.
@@ -34,6 +34,10 @@ pub struct Geometry {
     pub bvh: Option<Bvh>,
     /// Size of the scene's bounding box (its diagonal), m.
     pub scene_size_m: f64,
+    /// 2×2 Gauss sample points per patch (area weights).
+    pub samples2: Vec<Vec<(DVec3, f64)>>,
+    /// 3×3 Gauss sample points per patch.
+    pub samples3: Vec<Vec<(DVec3, f64)>>,
 }
 
 impl Geometry {
@@ -71,7 +75,11 @@ impl Geometry {
             .filter(|&i| occluder[i as usize])
             .collect();
         let bvh = (!ids.is_empty()).then(|| Bvh::from_patches(mesh, &ids));
+        let samples2 = polys.iter().map(|p| sample_points(p, 2)).collect();
+        let samples3 = polys.iter().map(|p| sample_points(p, 3)).collect();
         Geometry {
+            samples2,
+            samples3,
             polys,
             normals,
             areas_m2,
@@ -118,8 +126,7 @@ impl Geometry {
         if !bvh.near_segment(ci, cj, r, &skip) {
             return (1.0, 0);
         }
-        let a = sample_points(&self.polys[i], 2);
-        let b = sample_points(&self.polys[j], 2);
+        let (a, b) = (&self.samples2[i], &self.samples2[j]);
         let n = a.len().max(b.len());
         let mut open = 0;
         for k in 0..n {
@@ -131,6 +138,18 @@ impl Geometry {
             }
         }
         (open as f64 / n as f64, n as u64)
+    }
+
+    /// Patch `i` prepared for the form-factor kernels.
+    pub fn patch_ref(&self, i: usize) -> PatchRef<'_> {
+        PatchRef {
+            poly: &self.polys[i],
+            normal: self.normals[i],
+            centroid: self.centroids[i],
+            diameter: self.diameters_m[i],
+            samples2: &self.samples2[i],
+            samples3: &self.samples3[i],
+        }
     }
 
     /// Whether the segment from `a` to `b` is blocked, ignoring the patches in `skip`.

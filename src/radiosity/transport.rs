@@ -8,7 +8,7 @@
 
 use rayon::prelude::*;
 
-use super::form_factor::coupling;
+use super::form_factor::coupling_ref;
 use super::geometry::Geometry;
 
 /// Work done computing couplings.
@@ -45,12 +45,7 @@ pub fn pair(geom: &Geometry, i: usize, j: usize, work: &mut PairWork) -> Option<
         return None;
     }
     work.pairs += 1;
-    let g = coupling(
-        &geom.polys[a],
-        geom.normals[a],
-        &geom.polys[b],
-        geom.normals[b],
-    );
+    let g = coupling_ref(&geom.patch_ref(a), &geom.patch_ref(b));
     if g <= 0.0 {
         return Some(0.0);
     }
