@@ -260,6 +260,21 @@ fn ac03_flux_on_a_floor() {
         }
     }
     assert!(rel(s / 64.0, 131.4010) < 1e-6, "{}", s / 64.0);
+    // One 1 m patch with the source 2 cm above its centre: adaptive splitting keeps the
+    // flux right (Ω = 4 asin(ab / √((a²+4h²)(b²+4h²)))).
+    let mut m = Mesh::default();
+    add_rect(&mut m, DVec3::ZERO, DVec3::X, DVec3::Y, 1, 1, 0.0, "floor");
+    let src = DVec3::new(0.5, 0.5, 0.02);
+    let g = Geometry::new(&m, &[src]);
+    let d = direct(&g, &[lum(isotropic(100.0), src)]);
+    let h: f64 = 0.02;
+    let omega = 4.0 * (1.0 / (1.0 + 4.0 * h * h)).asin();
+    assert!(
+        rel(d.incident_lm, 100.0 * omega) < 1e-3,
+        "{} vs {}",
+        d.incident_lm,
+        100.0 * omega
+    );
 }
 
 fn square(o: DVec3, u: DVec3, v: DVec3) -> Vec<DVec3> {
