@@ -122,6 +122,22 @@ impl Gate {
         self.observe_means(means, progress)
     }
 
+    /// Shade `exitance` (per patch, lm/m^2, no ambient term) through `renderer` and observe.
+    pub fn observe_exitance(
+        &mut self,
+        renderer: &super::Renderer<'_>,
+        exitance: &[[f64; 3]],
+        progress: Progress,
+    ) -> bool {
+        let frame = renderer.shade(exitance, None);
+        self.observe(&frame, progress)
+    }
+
+    /// The row where the gate stopped, if it did.
+    pub fn stopped_at(&self) -> Option<&Row> {
+        self.rows.iter().find(|r| r.stop)
+    }
+
     /// As [`Gate::observe`] with the region means already computed.
     pub fn observe_means(&mut self, means: Vec<f64>, progress: Progress) -> bool {
         let change: Vec<Option<f64>> = match self.rows.last() {
