@@ -133,6 +133,27 @@ impl Gate {
         self.observe(&frame, progress)
     }
 
+    /// Fill in what the solver only reports after the fact (its log, joined by iteration):
+    /// `progress_at(iteration)` gives (unshot fraction, estimated error); `error` is the
+    /// energy threshold of the rule; `stop_iteration` is where the solver stopped because
+    /// every criterion held (`None` when a budget or exactness stopped it).
+    pub fn settle(
+        &mut self,
+        progress_at: impl Fn(usize) -> Option<(f64, f64)>,
+        error: Option<f64>,
+        stop_iteration: Option<usize>,
+    ) {
+        self.rule.error = error;
+        for row in &mut self.rows {
+            if let Some((u, e)) = progress_at(row.progress.iteration) {
+                row.progress.unshot_fraction = u;
+                row.progress.estimated_error = e;
+            }
+            row.error_ok = error.is_none_or(|t| row.progress.estimated_error <= t);
+            row.stop = Some(row.progress.iteration) == stop_iteration;
+        }
+    }
+
     /// The row where the gate stopped, if it did.
     pub fn stopped_at(&self) -> Option<&Row> {
         self.rows.iter().find(|r| r.stop)
