@@ -10,4 +10,5 @@ mod photometry;
 mod plot;
 mod radiosity;
 mod scene;
+mod render;
 mod util;
