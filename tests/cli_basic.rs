@@ -341,3 +341,43 @@ fn quirky_but_valid_ies_fixtures_are_read() {
         assert!(v["flux_lm"].as_f64().unwrap() >= 0.0, "{}", f.display());
     }
 }
+
+#[test]
+fn asymmetric_file_keeps_its_c0_direction_through_every_conversion() {
+    // sample_dump(): I = 500 cos g (1 + 0.5 cos C + 0.25 sin C): C0 750, C90 625, C180 250,
+    // C270 375 cd at nadir-ish angles, all different.
+    let dir = test_dir("cli_orientation");
+    std::fs::write(dir.join("a.json"), sample_dump()).unwrap();
+    let chain = [
+        ("a.json", "b.ies"),
+        ("b.ies", "c.ldt"),
+        ("c.ldt", "d.ies"),
+        ("d.ies", "e.json"),
+        ("e.json", "f.ldt"),
+        ("f.ldt", "g.ies"),
+        ("g.ies", "h.ldt"),
+        ("h.ldt", "i.json"),
+    ];
+    for (from, to) in chain {
+        let o = candela_in(&dir, &["convert", "--quiet", from, "-o", to]);
+        assert!(o.status.success(), "{from} -> {to}: {}", stderr(&o));
+    }
+    let read = |n: &str| dump::from_json(&std::fs::read_to_string(dir.join(n)).unwrap()).unwrap();
+    let (a, e, i) = (read("a.json"), read("e.json"), read("i.json"));
+    use candela::photometry::IntensityModel;
+    for d in [&e, &i] {
+        for (c, want) in [(0.0, 750.0), (90.0, 625.0), (180.0, 250.0), (270.0, 375.0)] {
+            let got = d.intensity_cd(c, 0.0);
+            assert!((got - want).abs() < 1e-9, "C{c}: {got} vs {want}");
+        }
+        for c in (0..360).step_by(5) {
+            for g in (0..=90).step_by(5) {
+                let (x, y) = (
+                    a.intensity_cd(c as f64, g as f64),
+                    d.intensity_cd(c as f64, g as f64),
+                );
+                assert!((x - y).abs() < 1e-9 * x.max(1.0), "C{c} g{g}: {x} vs {y}");
+            }
+        }
+    }
+}
