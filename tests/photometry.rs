@@ -680,3 +680,14 @@ fn ldt_length_lies_along_c90_and_maps_to_ies_width() {
 }
 
 mod corpus;
+
+#[test]
+fn isotropic_1000_cd_ies_file_gives_4000_pi_lm() {
+    let text = "IESNA:LM-63-2002\r\n[TEST] t\r\n[TESTLAB] l\r\n[ISSUEDATE] d\r\n[MANUFAC] m\r\n\
+                TILT=NONE\r\n1 -1 1 7 1 1 2 0 0 0\r\n1 1 0\r\n0 30 60 90 120 150 180\r\n0\r\n\
+                1000 1000 1000 1000 1000 1000 1000\r\n";
+    let f = candela::formats::ies::parse(text.as_bytes()).unwrap().value;
+    let (d, _) = from_ies(&f).unwrap();
+    assert!(rel(luminous_flux_lm(&d), 4000.0 * PI) < 1e-9);
+    assert_eq!(metrics(&d).lor, None);
+}
