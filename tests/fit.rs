@@ -1065,3 +1065,72 @@ fn auto_fits_every_corpus_file() {
         "a fit's flux is 10% off the data's"
     );
 }
+
+/// A log and a fit.json work wherever a photometric file does: info, plot, convert.
+#[test]
+fn cli_logs_and_fit_json_in_info_plot_convert() {
+    let dir = crate::util::test_dir("fit-cli-anywhere");
+    let log = crate::util::fixture("gonio/cosine_1000cd.csv");
+    let log = log.to_str().unwrap();
+    let info = crate::util::candela_in(&dir, &["info", log, "--json"]);
+    assert!(
+        info.status.success(),
+        "{}",
+        String::from_utf8_lossy(&info.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&info.stdout).unwrap();
+    println!("{}", serde_json::to_string(&v).unwrap());
+    assert_eq!(v["symmetry"].as_str(), Some("rotational"), "{v}");
+    let conv = crate::util::candela_in(&dir, &["convert", log, "-o", "log.ies"]);
+    assert!(
+        conv.status.success(),
+        "{}",
+        String::from_utf8_lossy(&conv.stderr)
+    );
+    let d = candela::cli::load::load(&dir.join("log.ies"))
+        .unwrap()
+        .distribution;
+    for &g in d.gamma_deg() {
+        let want = if g < 90.0 {
+            1000.0 * g.to_radians().cos()
+        } else {
+            0.0
+        };
+        assert!(
+            (d.intensity_cd(0.0, g) - want).abs() < 1e-3 * 1000.0,
+            "gamma {g}"
+        );
+    }
+    let fit = crate::util::candela_in(&dir, &["fit", log, "-o", "fit.json"]);
+    assert!(
+        fit.status.success(),
+        "{}",
+        String::from_utf8_lossy(&fit.stderr)
+    );
+    for input in [log, "fit.json"] {
+        let plot = crate::util::candela_in(&dir, &["plot", input, "-o", "p.svg"]);
+        assert!(
+            plot.status.success(),
+            "{input}: {}",
+            String::from_utf8_lossy(&plot.stderr)
+        );
+        assert!(
+            std::fs::read_to_string(dir.join("p.svg"))
+                .unwrap()
+                .contains("<svg")
+        );
+    }
+    // A bad log fails with its line.
+    std::fs::write(
+        dir.join("bad.csv"),
+        "# distance_m: 5\nc_deg,gamma_deg,lux\n0,0,1\n0,10,1,5\n",
+    )
+    .unwrap();
+    let out = crate::util::candela_in(&dir, &["info", "bad.csv"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("bad.csv:4:"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
