@@ -1000,7 +1000,8 @@ fn cli_fit_on_corpus_files_and_fit_json_as_input() {
 }
 
 /// Every corpus file that loads fits under `auto` without NaN, reads back from fit.json,
-/// and stays within a few % of its peak (real curves have kinks and cut-offs).
+/// stays within a few % of its peak (real curves have kinks and cut-offs), and has a flux
+/// within 1% of the data's.
 #[test]
 fn auto_fits_every_corpus_file() {
     let mut rows = Vec::new();
@@ -1060,9 +1061,12 @@ fn auto_fits_every_corpus_file() {
         rows.iter().all(|r| r.0 < 10.0),
         "a fit misses a sample by 10% of the peak"
     );
+    // Both fluxes by the same quadrature (src/fit/flux.rs), so a difference is the fit
+    // leaving the data between samples; swinging runs fall back to straight pieces.
+    let off: Vec<_> = rows.iter().filter(|r| r.4.abs() >= 1.0).collect();
     assert!(
-        rows.iter().all(|r| r.4.abs() < 10.0),
-        "a fit's flux is 10% off the data's"
+        off.is_empty(),
+        "fit flux 1% or more off the data's: {off:?}"
     );
 }
 

@@ -15,6 +15,13 @@
 //!   each half fitted the same way, and the split kept when the halves' combined held-out
 //!   error is below [`SPLIT_GAIN`] times the single polynomial's. Noise does not split a
 //!   curve (both sides have the same held-out error); a cut-off optic does.
+//! - **Swinging (auto only).** If no stable degree keeps the polynomial within its samples'
+//!   band between them ([`select::excursion`]), the run is split at the worst interval
+//!   whatever the held-out errors say (the samples cannot see the swing), and a run too short
+//!   to split (fewer than 2 x [`MIN_PIECE`] angles), or whose halves miss a sample by more
+//!   than [`SPLIT_MIN_ERROR`] of the peak, becomes the data's own linear interpolation. Without this, a 19-angle floodlight plane (LEDVANCE ASYM 50X110 in the
+//!   corpus) took degree 17, hit every sample to 0.03 % and swung to 3.6 x the peak between
+//!   them: its fit's flux was 9.4 % above the data's.
 
 use super::basis::{Domain, legendre_eval};
 use super::{DegreeChoice, FitOptions, lsq, select};
@@ -103,8 +110,14 @@ fn end_value(g: &[f64], v: &[f64], last: bool) -> (f64, f64) {
 }
 
 /// One polynomial on a sorted run; returns it with its held-out score (GCV RMS, 0 when
-/// there is no spare sample to score with).
-fn single(g: &[f64], v: &[f64], opt: &FitOptions, notes: &mut Notes) -> (Piece, f64) {
+/// there is no spare sample to score with) and, if it swings between samples, the index
+/// of the sample ending the worst interval.
+fn single(
+    g: &[f64],
+    v: &[f64],
+    opt: &FitOptions,
+    notes: &mut Notes,
+) -> (Piece, f64, Option<usize>) {
     let domain = Domain {
         lo_deg: g[0],
         hi_deg: g[g.len() - 1],
@@ -131,30 +144,74 @@ fn single(g: &[f64], v: &[f64], opt: &FitOptions, notes: &mut Notes) -> (Piece, 
             .push((domain.lo_deg, domain.hi_deg, s.condition));
     }
     let peak = v.iter().cloned().fold(0.0, f64::max);
-    let swing = select::excursion(&s.coefficients, &x, v, peak);
+    let (swing, swing_at) = select::excursion_at(&s.coefficients, &x, v, peak);
     if swing > 0.0 {
         notes.swinging.push((domain.lo_deg, domain.hi_deg, swing));
     }
+    let swing_at = (swing > 0.0).then_some(swing_at);
     let piece = Piece {
         domain,
         degree,
         coefficients: s.coefficients,
         condition: s.condition,
     };
-    (piece, score)
+    (piece, score, swing_at)
+}
+
+/// The data's own linear interpolation of a sorted run, as straight pieces between the
+/// distinct angles (repeated angles averaged), and its held-out score: the RMS error of
+/// predicting each interior sample from its two neighbours.
+fn linear(g: &[f64], v: &[f64]) -> (Vec<Piece>, f64) {
+    let mut nodes: Vec<(f64, f64)> = Vec::new();
+    let mut i = 0;
+    while i < g.len() {
+        let j = (i..g.len()).take_while(|&k| g[k] == g[i]).count() + i;
+        nodes.push(end_value(&g[i..j], &v[i..j], false));
+        i = j;
+    }
+    let pieces = nodes
+        .windows(2)
+        .map(|w| Piece::straight(w[0].0, w[0].1, w[1].0, w[1].1))
+        .collect();
+    let (mut sum, mut n) = (0.0, 0.0);
+    for w in nodes.windows(3) {
+        let t = (w[1].0 - w[0].0) / (w[2].0 - w[0].0);
+        let e = w[0].1 + t * (w[2].1 - w[0].1) - w[1].1;
+        sum += e * e;
+        n += 1.0;
+    }
+    (pieces, if n > 0.0 { (sum / n).sqrt() } else { 0.0 })
+}
+
+/// Sorted contiguous pieces at `gamma_deg`, clamped at 0 as they are evaluated.
+fn eval_pieces(pieces: &[Piece], gamma_deg: f64) -> f64 {
+    let i = pieces
+        .partition_point(|p| p.domain.lo_deg <= gamma_deg)
+        .max(1)
+        - 1;
+    pieces[i].raw_cd(gamma_deg).max(0.0)
 }
 
 /// Pieces for a sorted run without gaps, and their combined held-out score.
 fn run(g: &[f64], v: &[f64], opt: &FitOptions, peak: f64, notes: &mut Notes) -> (Vec<Piece>, f64) {
     let mut own = Notes::default();
-    let (piece, score) = single(g, v, opt, &mut own);
+    let (piece, score, swing_at) = single(g, v, opt, &mut own);
     let n = g.len();
     let keep = |notes: &mut Notes, mut own: Notes| {
         notes.rank_deficient.append(&mut own.rank_deficient);
         notes.swinging.append(&mut own.swinging);
         notes.ill_conditioned.append(&mut own.ill_conditioned);
     };
-    if opt.degree != DegreeChoice::Auto || distinct(g) < 2 * MIN_PIECE {
+    if opt.degree != DegreeChoice::Auto {
+        keep(notes, own);
+        return (vec![piece], score);
+    }
+    if distinct(g) < 2 * MIN_PIECE {
+        if swing_at.is_some() {
+            // No stable polynomial and too few samples to split: the data's own
+            // interpolation, which cannot ring.
+            return linear(g, v);
+        }
         keep(notes, own);
         return (vec![piece], score);
     }
@@ -168,16 +225,37 @@ fn run(g: &[f64], v: &[f64], opt: &FitOptions, peak: f64, notes: &mut Notes) -> 
             (0, 0.0),
             |acc, (i, &e)| if e > acc.1 { (i, e) } else { acc },
         );
-    if worst_err <= SPLIT_MIN_ERROR * peak {
+    if worst_err <= SPLIT_MIN_ERROR * peak && swing_at.is_none() {
         keep(notes, own);
         return (vec![piece], score);
     }
-    let split = worst.clamp(MIN_PIECE - 1, n - MIN_PIECE);
+    let split = swing_at
+        .unwrap_or(worst)
+        .clamp(MIN_PIECE - 1, n - MIN_PIECE);
     let mut trial = Notes::default();
     let (left, sl) = run(&g[..=split], &v[..=split], opt, peak, &mut trial);
     let (right, sr) = run(&g[split..], &v[split..], opt, peak, &mut trial);
     let (nl, nr) = ((split + 1) as f64, (n - split) as f64);
     let combined = ((nl * sl * sl + nr * sr * sr) / (nl + nr)).sqrt();
+    if swing_at.is_some() {
+        // A swinging polynomial is wrong between the samples however well it scores on
+        // them: take the halves if they hold the samples, else the data's interpolation.
+        let miss = |pieces: &[Piece], g: &[f64], v: &[f64]| {
+            g.iter()
+                .zip(v)
+                .map(|(&t, &y)| (eval_pieces(pieces, t) - y).abs())
+                .fold(0.0, f64::max)
+        };
+        let worst_half =
+            miss(&left, &g[..=split], &v[..=split]).max(miss(&right, &g[split..], &v[split..]));
+        if worst_half <= SPLIT_MIN_ERROR * peak {
+            keep(notes, trial);
+            let mut pieces = left;
+            pieces.extend(right);
+            return (pieces, combined);
+        }
+        return linear(g, v);
+    }
     if combined < SPLIT_GAIN * score {
         keep(notes, trial);
         let mut pieces = left;

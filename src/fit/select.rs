@@ -53,9 +53,15 @@ pub const EXCURSION: f64 = 0.02;
 /// samples' values, where w = half their difference + [`EXCURSION`] x peak. 0 when it never
 /// does. The fit is taken clamped at 0, as it is evaluated.
 pub fn excursion(coefficients: &[f64], x: &[f64], b: &[f64], peak: f64) -> f64 {
-    let mut worst: f64 = 0.0;
+    excursion_at(coefficients, x, b, peak).0
+}
+
+/// [`excursion`] and the index i of the interval (samples i - 1 and i) where it is worst
+/// (0 when the fit never leaves the band).
+pub fn excursion_at(coefficients: &[f64], x: &[f64], b: &[f64], peak: f64) -> (f64, usize) {
+    let (mut worst, mut at): (f64, usize) = (0.0, 0);
     if peak <= 0.0 {
-        return 0.0;
+        return (0.0, 0);
     }
     for i in 1..x.len() {
         let (x0, x1) = (x[i - 1], x[i]);
@@ -67,11 +73,13 @@ pub fn excursion(coefficients: &[f64], x: &[f64], b: &[f64], peak: f64) -> f64 {
         let w = 0.5 * (hi - lo) + EXCURSION * peak;
         for t in [0.25, 0.5, 0.75] {
             let v = legendre_eval(coefficients, x0 + t * (x1 - x0)).max(0.0);
-            let out = (lo - w - v).max(v - hi - w).max(0.0);
-            worst = worst.max(out / peak);
+            let out = (lo - w - v).max(v - hi - w).max(0.0) / peak;
+            if out > worst {
+                (worst, at) = (out, i);
+            }
         }
     }
-    worst
+    (worst, at)
 }
 
 /// The chosen degree and the GCV score (as an RMS, cd) of every candidate degree 0..=max
