@@ -1138,3 +1138,106 @@ fn cli_logs_and_fit_json_in_info_plot_convert() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+/// A log of I(c, g) on planes 0, 30, ... 330 and gamma 0, 10, ... 90, at 5 m.
+fn write_log(path: &std::path::Path, f: impl Fn(f64, f64) -> f64) {
+    let mut s = String::from("# name: symmetry test\n# distance_m: 5\nc_deg,gamma_deg,lux\n");
+    for c in (0..12).map(|i| i as f64 * 30.0) {
+        for g in (0..10).map(|i| i as f64 * 10.0) {
+            s.push_str(&format!("{c},{g},{:.9}\n", f(c, g) / 25.0));
+        }
+    }
+    std::fs::write(path, s).unwrap();
+}
+
+/// `convert --symmetry`: forced `none` keeps every plane of a rotational log; forced
+/// `quadrant` averages C, 180 - C, 180 + C, 360 - C of an asymmetric one; a forced
+/// symmetry on a non-log input is a usage error.
+#[test]
+fn cli_convert_forced_symmetry_of_a_log() {
+    let dir = crate::util::test_dir("fit-cli-symmetry");
+    let cosg = |g: f64| g.to_radians().cos();
+    write_log(&dir.join("rot.csv"), |_, g| 1000.0 * cosg(g));
+    let cc = |c: f64, k: f64| (k * c).to_radians().cos();
+    write_log(&dir.join("asym.csv"), |c, g| {
+        1000.0
+            * (1.0 + 0.5 * cc(c, 1.0) + 0.3 * (c.to_radians().sin()) + 0.2 * cc(c, 2.0))
+            * cosg(g)
+    });
+    let run = |args: &[&str]| {
+        let out = crate::util::candela_in(&dir, args);
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        candela::cli::load::load(&dir.join(args[3]))
+            .unwrap()
+            .distribution
+    };
+    let auto = run(&["convert", "rot.csv", "-o", "rot_auto.json"]);
+    assert_eq!(auto.symmetry(), Symmetry::Rotational);
+    assert_eq!(auto.c_deg().len(), 1);
+    let none = run(&[
+        "convert",
+        "rot.csv",
+        "-o",
+        "rot_none.json",
+        "--symmetry",
+        "none",
+    ]);
+    assert_eq!(none.symmetry(), Symmetry::None);
+    assert_eq!(none.c_deg().len(), 12);
+    for &c in none.c_deg() {
+        assert!((none.intensity_cd(c, 60.0) - 500.0).abs() < 1e-5, "C{c}");
+    }
+    // Detected: cos c breaks the C90-C270 mirror and sin c the C0-C180 one, so none;
+    // forced quadrant keeps the part all four mirrors share, 1000 (1 + 0.2 cos 2c) cos g,
+    // on planes 0..90.
+    let auto = run(&["convert", "asym.csv", "-o", "asym_auto.json"]);
+    assert_eq!(auto.symmetry(), Symmetry::None);
+    let q = run(&[
+        "convert",
+        "asym.csv",
+        "-o",
+        "asym_q.json",
+        "--symmetry",
+        "quadrant",
+    ]);
+    assert_eq!(q.symmetry(), Symmetry::Quadrant);
+    assert_eq!(q.c_deg(), &[0.0, 30.0, 60.0, 90.0]);
+    for &c in q.c_deg() {
+        for g in [0.0, 40.0, 80.0] {
+            let want = 1000.0 * (1.0 + 0.2 * cc(c, 2.0)) * cosg(g);
+            let got = q.intensity_cd(c, g);
+            assert!((got - want).abs() < 1e-5, "C{c} g{g}: {got} vs {want}");
+            // and the mirrors read the same
+            assert!((q.intensity_cd(180.0 + c, g) - got).abs() < 1e-9);
+        }
+    }
+    // Not a log: a forced symmetry is a usage error, auto is accepted.
+    let ies = crate::util::fixture("corpus/ies/cu-calc__5_ITL_indoor_quadrant.IES");
+    let ies = ies.to_str().unwrap();
+    let out = crate::util::candela_in(
+        &dir,
+        &["convert", ies, "-o", "x.json", "--symmetry", "none"],
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--symmetry applies only"));
+    assert!(!dir.join("x.json").exists());
+    let out = crate::util::candela_in(
+        &dir,
+        &["convert", ies, "-o", "x.json", "--symmetry", "auto"],
+    );
+    assert!(out.status.success());
+    // plot takes it too
+    let out = crate::util::candela_in(
+        &dir,
+        &["plot", "asym.csv", "-o", "q.svg", "--symmetry", "quadrant"],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

@@ -1,10 +1,12 @@
-//! `candela convert IN -o OUT [--to ies|ldt|json] [--ies-version 2002|2019] [--depfile FILE]`.
+//! `candela convert IN -o OUT [--to ies|ldt|json] [--ies-version 2002|2019]
+//! [--symmetry none|rotational|c0-c180|c90-c270|quadrant|auto] [--depfile FILE]`.
 //!
 //! Reads any input the loader knows, builds the distribution, and writes it as IES
 //! (LM-63-2002 by default, or 2019), EULUMDAT, or the JSON dump
 //! ([`crate::photometry::dump`]). The output format is `--to`, else the output's extension;
 //! `-o -` writes to stdout and then needs `--to`. What the target cannot hold is reported
-//! as warnings naming it. The output (and the depfile) are written atomically, and only
+//! as warnings naming it. `--symmetry` forces the symmetry of a goniophotometer log
+//! ([`super::load::SymmetryArg`]); on any other input it is a usage error. The output (and the depfile) are written atomically, and only
 //! once everything has succeeded.
 
 use std::path::PathBuf;
@@ -12,7 +14,7 @@ use std::process::ExitCode;
 
 use candela_formats::{ies, ldt};
 
-use super::load::{format_warning, load};
+use super::load::{LoadOptions, SymmetryArg, format_warning, load_with};
 use super::{CliError, Ctx, depfile};
 use crate::photometry::{dump, to_ies, to_ldt};
 use crate::util::write_atomic;
@@ -43,6 +45,10 @@ pub struct Args {
     /// IES edition to write.
     #[arg(long, default_value = "2002", value_parser = ["2002", "2019"])]
     pub ies_version: String,
+    /// Symmetry of a goniophotometer log: detected (`auto`) or forced (mirror planes
+    /// averaged). Only for logs.
+    #[arg(long, value_enum, default_value_t = SymmetryArg::Auto)]
+    pub symmetry: SymmetryArg,
     /// Write a make depfile listing every file read.
     #[arg(long)]
     pub depfile: Option<PathBuf>,
@@ -71,7 +77,10 @@ fn target_of(args: &Args) -> Result<Target, CliError> {
 /// Run `candela convert`.
 pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     let target = target_of(args)?;
-    let loaded = load(&args.input)?;
+    let options = LoadOptions {
+        symmetry: args.symmetry,
+    };
+    let loaded = load_with(&args.input, &options)?;
     let d = &loaded.distribution;
     let mut warnings = loaded.warnings.clone();
     let text = match target {

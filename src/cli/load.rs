@@ -27,6 +27,54 @@ pub enum InputFormat {
     GonioCsv,
 }
 
+/// `--symmetry` of `convert` and `plot`: the symmetry a goniophotometer log is given, or
+/// `auto` to detect it ([`crate::photometry::from_gonio`], step 4). Forcing one averages
+/// each set of mirror-image planes into the stored plane: `rotational` averages every
+/// plane, `quadrant` averages C, 180 - C, 180 + C and 360 - C into C (0..90), and `none`
+/// keeps every measured plane as it is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum SymmetryArg {
+    /// Detect within the tolerance (the default).
+    #[default]
+    Auto,
+    /// No symmetry: keep every plane.
+    None,
+    /// Rotational about the vertical axis.
+    Rotational,
+    /// Symmetric about the C0-C180 plane.
+    #[value(name = "c0-c180")]
+    C0C180,
+    /// Symmetric about the C90-C270 plane.
+    #[value(name = "c90-c270")]
+    C90C270,
+    /// Symmetric about both.
+    Quadrant,
+}
+
+impl SymmetryArg {
+    /// The forced symmetry, `None` for `auto`.
+    pub fn forced(self) -> Option<photometry::Symmetry> {
+        use photometry::Symmetry as S;
+        match self {
+            SymmetryArg::Auto => Option::None,
+            SymmetryArg::None => Some(S::None),
+            SymmetryArg::Rotational => Some(S::Rotational),
+            SymmetryArg::C0C180 => Some(S::C0C180),
+            SymmetryArg::C90C270 => Some(S::C90C270),
+            SymmetryArg::Quadrant => Some(S::Quadrant),
+        }
+    }
+}
+
+/// How to load: options that only some formats use.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct LoadOptions {
+    /// For goniophotometer logs: force this symmetry (`auto` detects). A forced symmetry
+    /// on any other input is a usage error (exit 2): an IES or LDT file states its own
+    /// symmetry, and silently ignoring the flag would hide a mistake.
+    pub symmetry: SymmetryArg,
+}
+
 /// What a path held.
 #[derive(Debug, Clone)]
 pub struct Loaded {
@@ -125,10 +173,29 @@ pub fn load(path: &Path) -> Result<Loaded, CliError> {
 
 /// Load a path as a given format (or by extension / content when `None`).
 pub fn load_as(path: &Path, format: Option<InputFormat>) -> Result<Loaded, CliError> {
+    load_full(path, format, &LoadOptions::default())
+}
+
+/// Load a path (format by extension or content) with options.
+pub fn load_with(path: &Path, options: &LoadOptions) -> Result<Loaded, CliError> {
+    load_full(path, None, options)
+}
+
+fn load_full(
+    path: &Path,
+    format: Option<InputFormat>,
+    options: &LoadOptions,
+) -> Result<Loaded, CliError> {
     let (display, bytes) = read_input(path)?;
     let format = format
         .or_else(|| format_of_extension(path))
         .unwrap_or_else(|| sniff(&bytes));
+    if options.symmetry != SymmetryArg::Auto && format != InputFormat::GonioCsv {
+        return Err(CliError::usage(format!(
+            "{}: error: --symmetry applies only to goniophotometer logs (.csv); this is read as {format:?}",
+            display.display()
+        )));
+    }
     let mut files_read = Vec::new();
     if path.as_os_str() != "-" {
         files_read.push(path.to_path_buf());
@@ -195,14 +262,16 @@ pub fn load_as(path: &Path, format: Option<InputFormat>) -> Result<Loaded, CliEr
         InputFormat::GonioCsv => {
             use crate::photometry::from_gonio::{GonioError, GonioOptions, from_gonio};
             let parsed = candela_formats::gonio::parse(&bytes).map_err(|e| parse_err(&e))?;
-            let conv = from_gonio(&(&parsed.value).into(), &GonioOptions::default()).map_err(
-                |e| match e {
-                    GonioError::Reading { line, message } => {
-                        CliError::parse(&display, &ParseError::new(Pos::new(line, 1), message))
-                    }
-                    e => CliError::in_file(&display, e),
-                },
-            )?;
+            let gonio = GonioOptions {
+                symmetry: options.symmetry.forced(),
+                ..GonioOptions::default()
+            };
+            let conv = from_gonio(&(&parsed.value).into(), &gonio).map_err(|e| match e {
+                GonioError::Reading { line, message } => {
+                    CliError::parse(&display, &ParseError::new(Pos::new(line, 1), message))
+                }
+                e => CliError::in_file(&display, e),
+            })?;
             let mut warnings = parsed.warnings;
             warnings.extend(conv.warnings);
             (conv.distribution, warnings)

@@ -53,6 +53,10 @@ pub struct Args {
     /// A fit (from `candela fit`) to draw as curves over the measured points.
     #[arg(long)]
     pub fit: Option<PathBuf>,
+    /// Symmetry of a goniophotometer log input: detected (`auto`) or forced, as in
+    /// `candela convert`. Only for logs.
+    #[arg(long, value_enum, default_value_t = super::load::SymmetryArg::Auto)]
+    pub symmetry: super::load::SymmetryArg,
     /// Write a make depfile naming every file read.
     #[arg(long)]
     pub depfile: Option<PathBuf>,
@@ -78,7 +82,10 @@ fn read_fit(path: &Path) -> Result<FittedDistribution, CliError> {
 
 /// Run `candela plot`.
 pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
-    let loaded = super::load::load(&args.input)?;
+    let options = super::load::LoadOptions {
+        symmetry: args.symmetry,
+    };
+    let loaded = super::load::load_with(&args.input, &options)?;
     for w in &loaded.warnings {
         ctx.warn(&loaded.format_warning(w));
     }
