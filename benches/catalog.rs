@@ -1,7 +1,8 @@
 //! `candela catalog` over the 84-file corpus: files per second at 1 and 2 threads.
 //!
-//! Runs the command in-process (`candela::cli::run`), as a user would, into a fresh
-//! folder each time (a rerun into the same folder would skip the writes). Prints the
+//! Runs the command in-process (`candela::cli::run`), as a user would: into a fresh
+//! folder each time (every output written, each with an fsync), and again into the last
+//! folder (nothing changed: everything built and compared, nothing written). Prints the
 //! median of 5 runs after a warm-up. Run with `cargo bench --bench catalog`.
 
 use std::path::PathBuf;
@@ -18,10 +19,15 @@ fn main() {
         .count();
     let scratch = tempfile::tempdir().expect("scratch folder");
     println!("catalog over {files} files in {}", corpus.display());
-    for threads in [1usize, 2] {
+    for (threads, fresh) in [(1usize, true), (2, true), (1, false), (2, false)] {
         let mut secs = Vec::new();
         for run in 0..6 {
-            let out = scratch.path().join(format!("t{threads}-{run}"));
+            let name = if fresh {
+                format!("t{threads}-{run}")
+            } else {
+                format!("t{threads}-0")
+            };
+            let out = scratch.path().join(name);
             let args = [
                 "candela",
                 "--quiet",
@@ -36,7 +42,9 @@ fn main() {
             let code = candela::cli::run(candela::cli::Cli::parse_from(args));
             let dt = t.elapsed().as_secs_f64();
             if run == 0 {
-                println!("  threads {threads}: exit status {code:?} (warm-up)");
+                if fresh {
+                    println!("  threads {threads}: exit status {code:?} (warm-up)");
+                }
             } else {
                 secs.push(dt);
             }
@@ -44,7 +52,12 @@ fn main() {
         secs.sort_by(|a, b| a.total_cmp(b));
         let median = secs[secs.len() / 2];
         println!(
-            "  threads {threads}: {:.1} files/s (median {:.3} s of {} runs, best {:.3} s)",
+            "  threads {threads}, {}: {:.1} files/s (median {:.3} s of {} runs, best {:.3} s)",
+            if fresh {
+                "fresh folder"
+            } else {
+                "rerun, nothing changed"
+            },
             files as f64 / median,
             median,
             secs.len(),

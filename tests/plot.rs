@@ -108,6 +108,7 @@ fn isotropic_curve_is_a_circle_of_the_expected_radius() {
     assert!(px.len() > 500, "the curve is drawn: {} px", px.len());
     // Weighted mean distance from the centre, in 24 sectors of 15 degrees around the
     // circle (the ends at the zenith, where the path starts and stops, included).
+    let mut worst = 0.0f64;
     for k in 0..24 {
         let mid = (k as f64 * 15.0).to_radians();
         let (mut sw, mut sr) = (0.0, 0.0);
@@ -122,12 +123,14 @@ fn isotropic_curve_is_a_circle_of_the_expected_radius() {
         }
         assert!(sw > 3.0, "sector {k} has curve pixels");
         let r = sr / sw;
+        worst = worst.max((r - expected).abs());
         assert!(
             (r - expected).abs() < 1.0,
             "sector at {} deg: radius {r:.2} px, expected {expected:.2}",
             k * 15
         );
     }
+    eprintln!("isotropic circle: radius {expected:.2} px, worst sector off by {worst:.3} px");
 }
 
 #[test]

@@ -10,14 +10,14 @@ use super::{Failure, Sheet};
 use crate::plot::{FONT_FAMILY, ellipsize, escape};
 use crate::util::fixed;
 
-const STYLE: &str = "body{margin:1.5em auto;max-width:72em;padding:0 1em;color:#222;\
+const STYLE: &str = "body{margin:1.5em auto;max-width:90em;padding:0 1em;color:#222;\
 font-family:FONTS}\
-h1{font-size:1.5em;margin:.2em 0}h2{font-size:1.15em;margin-top:1.5em}\
+h1{font-size:1.3em;margin:.2em 0}h2{font-size:1.15em;margin-top:1.5em}\
 nav{font-size:.9em}.sub{color:#555;margin-top:0}\
 table{border-collapse:collapse}th,td{padding:.25em .6em;border-bottom:1px solid #ddd;\
 text-align:left;vertical-align:middle}th{background:#f4f4f4}\
-td.num{text-align:right;white-space:nowrap}td.name{max-width:20em}\
-td.file{font-size:.8em;color:#555;word-break:break-all}\
+td.num{text-align:right;white-space:nowrap}td.name{min-width:10em;max-width:20em}\
+td.file{font-size:.8em;color:#555;min-width:14em;overflow-wrap:anywhere}\
 .diagrams{display:flex;flex-wrap:wrap;gap:1em}figure{margin:0}\
 figcaption{font-size:.85em;color:#555}svg{max-width:100%;height:auto}\
 pre,.kw td{white-space:pre-wrap;margin:0}.errors td{color:#a00}";
