@@ -313,7 +313,9 @@ mod tests {
     #[test]
     fn long_text_is_cut_with_an_ellipsis() {
         assert_eq!(ellipsize("short", 10), "short");
-        assert_eq!(ellipsize("one two three four", 12), "one two\u{2026}");
+        // A word boundary is used when it keeps three quarters of the room, else not.
+        assert_eq!(ellipsize("one two three four", 16), "one two three\u{2026}");
+        assert_eq!(ellipsize("one two three four", 12), "one two thr\u{2026}");
         assert_eq!(ellipsize("abcdefghijkl", 6), "abcde\u{2026}");
         assert_eq!(
             ellipsize("\u{e9}\u{e9}\u{e9}\u{e9}", 3),
