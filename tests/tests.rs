@@ -8,5 +8,7 @@ mod formats_ies;
 mod formats_ldt;
 mod photometry;
 mod plot;
+mod radiosity;
 mod scene;
+mod render;
 mod util;
