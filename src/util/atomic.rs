@@ -1,6 +1,9 @@
 //! Atomic file writes: a temporary file in the target's folder, then a rename.
 //!
 //! make must never see a half-written output, and a failed run must leave none behind.
+//! The rename gives that to every reader on the machine. We do not fsync: a catalog writes
+//! hundreds of files and an fsync each cost most of its run time, while what make and
+//! rsync need is the atomic rename, not durability across a power cut.
 //! `tempfile` creates files 0600; outputs get ordinary 0666-minus-umask permissions.
 
 use std::io::{self, Write};
@@ -28,7 +31,6 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
     }
     let mut tmp = builder.tempfile_in(dir)?;
     tmp.write_all(bytes)?;
-    tmp.as_file().sync_all()?;
     tmp.persist(path).map_err(|e| e.error)?;
     Ok(())
 }
