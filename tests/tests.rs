@@ -9,5 +9,6 @@ mod formats_ldt;
 mod photometry;
 mod plot;
 mod radiosity;
+mod radiosity_cli;
 mod scene;
 mod util;

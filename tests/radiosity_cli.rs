@@ -1,0 +1,130 @@
+//! `candela solve` end to end: work counters, energy balance, determinism, errors.
+
+use std::path::Path;
+
+use crate::util::{candela_in, fixture, test_dir};
+
+fn scene(dir: &Path, body: &str) -> String {
+    let ldt = fixture("corpus/ldt/eulumdat-luminance__sample_01_isym1.ldt");
+    let text = format!(
+        "{body}\n[[luminaire]]\nfile = \"{}\"\nposition = [2.0, 2.5, 2.9]\n",
+        ldt.display()
+    );
+    std::fs::write(dir.join("scene.toml"), text).unwrap();
+    "scene.toml".into()
+}
+
+fn json(dir: &Path, args: &[&str]) -> serde_json::Value {
+    let out = candela_in(dir, args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn empty_box_casts_no_rays_and_balances() {
+    let d = test_dir("solve-empty-box");
+    let s = scene(
+        &d,
+        "[room]\nsize = [4.0, 5.0, 3.0]\nreflectance = 0.5\n[[grid]]\nname = \"floor\"\nheight = 0.0\ncount = [8, 10]\n[mesh]\npatch_size = 0.5\n",
+    );
+    let v = json(&d, &["solve", &s, "--json"]);
+    assert_eq!(v["work"]["direct_rays"], 0);
+    assert_eq!(v["work"]["visibility_rays"], 0);
+    assert_eq!(v["rays"], 0);
+    assert!(v["work"]["pairs_culled"].as_u64().unwrap() > 0);
+    assert!(v["closure"].as_f64().unwrap() < 1e-9);
+    // Closed room: everything emitted is absorbed, up to the estimated error.
+    let emitted = v["energy"]["emitted_lm"].as_f64().unwrap();
+    let absorbed = v["energy"]["absorbed_lm"][1].as_f64().unwrap();
+    assert!(
+        (absorbed - emitted).abs() < 0.01 * emitted,
+        "{absorbed} {emitted}"
+    );
+}
+
+#[test]
+fn black_room_computes_no_form_factors() {
+    let d = test_dir("solve-black-room");
+    let s = scene(
+        &d,
+        "[room]\nsize = [4.0, 5.0, 3.0]\nreflectance = 0.0\n[mesh]\npatch_size = 0.5\n",
+    );
+    let v = json(&d, &["solve", &s, "--json"]);
+    assert_eq!(v["solver"], "none");
+    assert_eq!(v["work"]["form_factor_rows"], 0);
+    assert_eq!(v["work"]["form_factor_pairs"], 0);
+    assert_eq!(v["rays"], 0);
+    assert!(v["closure"].as_f64().unwrap() < 1e-9);
+}
+
+#[test]
+fn open_ceiling_loses_light_and_still_balances() {
+    let d = test_dir("solve-open-room");
+    let s = scene(
+        &d,
+        "[room]\nsize = [4.0, 5.0, 3.0]\nreflectance = 0.6\nopen = [\"ceiling\"]\n[mesh]\npatch_size = 0.5\n",
+    );
+    let v = json(&d, &["solve", &s, "--json"]);
+    assert!(v["energy"]["lost_reflected_lm"][0].as_f64().unwrap() > 1.0);
+    assert!(v["closure"].as_f64().unwrap() < 1e-9);
+}
+
+#[test]
+fn same_bytes_on_one_and_two_threads() {
+    let d = test_dir("solve-threads");
+    let s = scene(
+        &d,
+        "[room]\nsize = [4.0, 5.0, 3.0]\nreflectance = { floor = 0.2, walls = 0.5, ceiling = 0.7 }\n[[object]]\nbuiltin = \"table\"\nposition = [2.0, 2.5, 0.0]\n[[object]]\nbuiltin = \"chair\"\nposition = [2.0, 3.3, 0.0]\nreflectance = [0.45, 0.3, 0.2]\n[[grid]]\nname = \"workplane\"\nheight = 0.8\ncount = [8, 10]\n[mesh]\npatch_size = 0.5\n",
+    );
+    for t in ["1", "2"] {
+        let out = candela_in(
+            &d,
+            &[
+                "solve",
+                &s,
+                "-o",
+                &format!("grid{t}.csv"),
+                "--dump",
+                &format!("dump{t}"),
+                "--threads",
+                t,
+            ],
+        );
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8_lossy(&out.stdout).to_string();
+        assert!(text.contains("grid workplane (80 points)"), "{text}");
+        assert!(text.contains("closure"), "{text}");
+    }
+    let read = |p: &str| std::fs::read(d.join(p)).unwrap();
+    assert_eq!(read("grid1.csv"), read("grid2.csv"));
+    for f in ["direct.csv", "radiosity.csv", "mesh.json", "mesh.obj"] {
+        assert_eq!(
+            read(&format!("dump1/{f}")),
+            read(&format!("dump2/{f}")),
+            "{f}"
+        );
+    }
+    let grid = String::from_utf8(read("grid1.csv")).unwrap();
+    assert!(grid.starts_with("x,y,z,lux\n"));
+    assert_eq!(grid.lines().count(), 81);
+}
+
+#[test]
+fn bad_stop_rule_names_its_column() {
+    let d = test_dir("solve-bad-stop");
+    let s = scene(&d, "[room]\nsize = [2.0, 2.0, 2.0]\nreflectance = 0.5\n");
+    let out = candela_in(&d, &["solve", &s, "--stop", "error:1%,bogus:2"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("column 10") && err.contains("bogus"), "{err}");
+    let out = candela_in(&d, &["solve", &s, "--grid", "nope"]);
+    assert_eq!(out.status.code(), Some(2));
+}
