@@ -1,4 +1,4 @@
-//! Radiosity benchmark: a 4 × 5 × 3 m room with a table and a chair (built from blocks),
+//! Radiosity benchmark: the 4 × 5 × 3 m table-and-chair room (fixtures/scenes/table-chair.toml)
 //! meshed to about 2k, 10k and 40k patches; seconds per stage, peak memory, and error
 //! against run time for each solver (estimated error from the log, true error against a
 //! conjugate-gradient solution converged to 1e-7).
@@ -9,128 +9,30 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use candela::mesh::{Mesh, Patch};
-use candela::photometry::{Distribution, LuminaireInfo, Symmetry};
+use candela::mesh::Mesh;
 use candela::radiosity::result::luminous;
 use candela::radiosity::stop::Checkpoint;
 use candela::radiosity::{Geometry, Luminaire, SolveOptions, Solver, StopRule, direct, solve};
-use glam::{DMat3, DVec3};
+use glam::DVec3;
 
-#[allow(clippy::too_many_arguments)]
-fn add_rect(m: &mut Mesh, o: DVec3, u: DVec3, v: DVec3, s: f64, rho: f64, obj: u32) {
-    let nu = ((u.length() / s).round() as usize).max(1);
-    let nv = ((v.length() / s).round() as usize).max(1);
-    let base = m.vertices.len() as u32;
-    for b in 0..=nv {
-        for a in 0..=nu {
-            m.vertices
-                .push(o + u * (a as f64 / nu as f64) + v * (b as f64 / nv as f64));
-        }
-    }
-    let normal = u.cross(v).normalize();
-    let area = u.cross(v).length() / (nu * nv) as f64;
-    for b in 0..nv {
-        for a in 0..nu {
-            let k = |a: usize, b: usize| base + (b * (nu + 1) + a) as u32;
-            let corners = vec![k(a, b), k(a + 1, b), k(a + 1, b + 1), k(a, b + 1)];
-            let centroid = corners
-                .iter()
-                .map(|&c| m.vertices[c as usize])
-                .sum::<DVec3>()
-                / 4.0;
-            m.patches.push(Patch {
-                corners,
-                normal,
-                area_m2: area,
-                centroid,
-                reflectance: [rho; 3],
-                object: obj,
-            });
-        }
-    }
-}
-
-/// A block without its bottom face (it stands on something).
-fn add_block(m: &mut Mesh, lo: DVec3, hi: DVec3, s: f64, rho: f64, obj: u32, bottom: bool) {
-    let d = hi - lo;
-    let (x, y, z) = (DVec3::X * d.x, DVec3::Y * d.y, DVec3::Z * d.z);
-    if bottom {
-        add_rect(m, lo, y, x, s, rho, obj);
-    }
-    add_rect(m, lo + z, x, y, s, rho, obj);
-    add_rect(m, lo, x, z, s, rho, obj);
-    add_rect(m, lo + y, z, x, s, rho, obj);
-    add_rect(m, lo, z, y, s, rho, obj);
-    add_rect(m, lo + x, y, z, s, rho, obj);
-}
-
-fn room(s: f64) -> Mesh {
-    let mut m = Mesh {
-        objects: vec![
-            "floor".into(),
-            "ceiling".into(),
-            "walls".into(),
-            "table".into(),
-            "chair".into(),
-        ],
-        ..Default::default()
-    };
-    let (x, y, z) = (DVec3::X * 4.0, DVec3::Y * 5.0, DVec3::Z * 3.0);
-    add_rect(&mut m, DVec3::ZERO, x, y, s, 0.2, 0);
-    add_rect(&mut m, z, y, x, s, 0.7, 1);
-    add_rect(&mut m, DVec3::ZERO, z, x, s, 0.5, 2);
-    add_rect(&mut m, y, x, z, s, 0.5, 2);
-    add_rect(&mut m, DVec3::ZERO, y, z, s, 0.5, 2);
-    add_rect(&mut m, x, z, y, s, 0.5, 2);
-    // Table: 1.2 × 0.8 top, 0.03 thick, at 0.75, on 0.05 legs; centred at (2, 2.5).
-    let t0 = DVec3::new(1.4, 2.1, 0.72);
-    add_block(&mut m, t0, t0 + DVec3::new(1.2, 0.8, 0.03), s, 0.5, 3, true);
-    for (lx, ly) in [(1.4, 2.1), (2.55, 2.1), (1.4, 2.85), (2.55, 2.85)] {
-        let lo = DVec3::new(lx, ly, 0.0);
-        add_block(
-            &mut m,
-            lo,
-            lo + DVec3::new(0.05, 0.05, 0.72),
-            s,
-            0.5,
-            3,
-            false,
-        );
-    }
-    // Chair: 0.45 seat at 0.45, 0.04 legs, backrest to 0.85.
-    let c0 = DVec3::new(1.8, 1.5, 0.42);
-    add_block(
-        &mut m,
-        c0,
-        c0 + DVec3::new(0.45, 0.45, 0.03),
-        s,
-        0.4,
-        4,
-        true,
-    );
-    for (lx, ly) in [(1.8, 1.5), (2.21, 1.5), (1.8, 1.91), (2.21, 1.91)] {
-        let lo = DVec3::new(lx, ly, 0.0);
-        add_block(
-            &mut m,
-            lo,
-            lo + DVec3::new(0.04, 0.04, 0.42),
-            s,
-            0.4,
-            4,
-            false,
-        );
-    }
-    let b0 = DVec3::new(1.8, 1.5, 0.45);
-    add_block(
-        &mut m,
-        b0,
-        b0 + DVec3::new(0.45, 0.03, 0.40),
-        s,
-        0.4,
-        4,
-        false,
-    );
-    m
+/// The table-and-chair room of fixtures/scenes/table-chair.toml at a patch size, and
+/// its luminaires.
+fn scene(patch_size_m: f64) -> (Mesh, Vec<Luminaire>) {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = root.join("fixtures/scenes");
+    let text = std::fs::read_to_string(dir.join("table-chair.toml")).unwrap();
+    let text = text.replace("patch_size = 0.25", &format!("patch_size = {patch_size_m}"));
+    let s = candela::scene::Scene::from_str(&text, &dir).unwrap();
+    let mesh = candela::mesh::build(&s).unwrap();
+    let lums = s
+        .luminaires
+        .iter()
+        .map(|l| {
+            let d = candela::cli::load::load(&l.file).unwrap().distribution;
+            Luminaire::new(Arc::new(d), l.position_m, l.rotation(), l.flux_scale)
+        })
+        .collect();
+    (mesh, lums)
 }
 
 fn vm_hwm_mb() -> f64 {
@@ -183,24 +85,8 @@ fn main() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(20.0);
-    let dist = Distribution::new(
-        vec![0.0],
-        (0..=18).map(|k| k as f64 * 10.0).collect(),
-        (0..=18)
-            .map(|k| 1000.0 * (k as f64 * 10.0).to_radians().cos().max(0.0))
-            .collect(),
-        Symmetry::Rotational,
-        LuminaireInfo::named("cosine 1000 cd"),
-    )
-    .unwrap();
-    let lum = Luminaire::new(
-        Arc::new(dist),
-        DVec3::new(2.0, 2.5, 2.9),
-        DMat3::IDENTITY,
-        1.0,
-    );
     println!(
-        "threads: {}; luminaire: 1000 cd cosine (3142 lm) at (2, 2.5, 2.9)",
+        "threads: {}; fixtures/scenes/table-chair.toml (its LDT luminaire)",
         rayon::current_num_threads()
     );
     println!(
@@ -219,15 +105,15 @@ fn main() {
     );
     let mut curves = Vec::new();
     for &target in &sizes {
-        let s = (94.0 / target as f64).sqrt() * 1.02;
-        let m = room(s);
+        let (m, lums) = scene((97.0 / target as f64).sqrt());
         let n = m.patches.len();
         let rho: Vec<[f64; 3]> = m.patches.iter().map(|p| p.reflectance).collect();
         let t = Instant::now();
-        let g = Geometry::new(&m, &[lum.position]);
+        let pts: Vec<DVec3> = lums.iter().map(|l| l.position).collect();
+        let g = Geometry::new(&m, &pts);
         let geom_s = t.elapsed().as_secs_f64();
         let t = Instant::now();
-        let d = direct(&g, std::slice::from_ref(&lum));
+        let d = direct(&g, &lums);
         let direct_s = t.elapsed().as_secs_f64();
         // The reference, when the dense matrix fits.
         let fits = n * n * 8 <= (1usize << 30);
