@@ -164,8 +164,11 @@ fn check_never_negative_and_close(name: &str, f: &dyn Fn(f64) -> f64, tol_pct: f
         / peak;
     let max_pct = 100.0 * c.fit.max_cd / peak;
     println!(
-        "{name}: auto degree {}, domain {:?}, max error at samples {max_pct:.4}%, at midpoints {mid_pct:.4}% of peak, cond {:.1}, min {min}",
-        c.fit.degree, c.fit.domain, c.fit.condition
+        "{name}: auto degree {}, {} piece(s), domain {:?}, max error at samples {max_pct:.4}%, at midpoints {mid_pct:.4}% of peak, cond {:.1}, min {min}",
+        c.fit.degree,
+        c.fit.pieces.len(),
+        c.fit.domain(),
+        c.fit.condition
     );
     assert!(min >= 0.0);
     assert!(max_pct < tol_pct, "{name}: max error {max_pct}%");
@@ -251,7 +254,13 @@ fn degenerate_input_is_an_error_or_a_warning_never_nan() {
     assert!((c.fit.intensity_cd(10.0) - 2.0).abs() < 1e-12);
     // Auto on duplicates: still finite.
     let c = fit_curve(0.0, &g, &v, &FitOptions::default()).unwrap();
-    assert!(c.fit.coefficients.iter().all(|x| x.is_finite()));
+    assert!(
+        c.fit
+            .pieces
+            .iter()
+            .flat_map(|p| &p.coefficients)
+            .all(|x| x.is_finite())
+    );
     // NaN input is an error naming the sample.
     let e = fit_curve(0.0, &[0.0, 1.0], &[1.0, f64::NAN], &fixed(0)).unwrap_err();
     assert!(matches!(e, FitError::NonFinite { index: 1, .. }));
@@ -379,7 +388,7 @@ fn fit_json_reads_back_bit_for_bit_and_is_deterministic() {
     assert!(candela::fit::json::is_fit_json(&text));
     // Bad documents: errors, not panics.
     assert!(from_json("{").is_err());
-    let broken = text.replacen("\"degree\": ", "\"degree\": 1", 1);
+    let broken = text.replacen("\"coefficients\": [", "\"coefficients\": [1.0, ", 1);
     assert!(from_json(&broken).is_err());
 }
 
@@ -430,6 +439,7 @@ fn log_of(model: &dyn IntensityModel, cs: &[f64], gs: &[f64]) -> GonioInput {
             luminous_length_m: 0.2,
             luminous_height_m: 0.0,
             meter_factor: Some(1.02),
+            keywords: Vec::new(),
         },
         readings,
     }
@@ -739,7 +749,7 @@ fn forced_symmetry_averages_mirror_planes() {
 
 fn write_dump(dir: &std::path::Path, name: &str, d: &Distribution) -> std::path::PathBuf {
     let p = dir.join(name);
-    std::fs::write(&p, serde_json::to_string(d).unwrap()).unwrap();
+    std::fs::write(&p, candela::photometry::dump::to_json(d)).unwrap();
     p
 }
 
@@ -850,4 +860,208 @@ fn fit_sampled_on_the_original_grid_is_a_distribution() {
     let models: [&dyn IntensityModel; 2] = [&d, &fitted];
     let v: Vec<f64> = models.iter().map(|m| m.intensity_cd(33.0, 41.0)).collect();
     assert!((v[0] - v[1]).abs() < 1e-3 * v[0], "{v:?}");
+}
+
+// ---- corpus files: fits, and log -> IES -> info ----
+
+fn corpus(name: &str) -> Distribution {
+    let p = crate::util::fixture(&format!("corpus/{name}"));
+    candela::cli::load::load(&p).unwrap().distribution
+}
+
+/// A corpus file measured on a simulated goniophotometer at 5 m and 10 m with incidence
+/// angles, written as a CSV log, converted to IES by the CLI, and read by `info`.
+#[test]
+fn log_of_corpus_files_through_ies_and_info_reproduces_them() {
+    use candela::formats::gonio::{GonioLog, Reading, write};
+    for name in [
+        "ies/cu-calc__6_indoor_asym360.IES",
+        "ies/cu-calc__5_ITL_indoor_quadrant.IES",
+        "ldt/eulumdat-luminance__sample_02_isym2.ldt",
+    ] {
+        let d = corpus(name);
+        let peak = d.max_stored_cd();
+        let full: Vec<f64> = d
+            .expanded_planes()
+            .iter()
+            .map(|p| p.0)
+            .filter(|c| *c < 360.0)
+            .collect();
+        let mut readings = Vec::new();
+        for &c in &full {
+            for &g in d.gamma_deg() {
+                let k = readings.len();
+                let r = if k % 2 == 0 { 5.0 } else { 10.0 };
+                let inc = [0.0, 10.0, 25.0][k % 3];
+                readings.push(Reading {
+                    c_deg: c,
+                    gamma_deg: g,
+                    lux: d.intensity_cd(c, g) * f64::to_radians(inc).cos() / (r * r),
+                    distance_m: Some(r),
+                    incidence_deg: Some(inc),
+                    timestamp: None,
+                    line: 0,
+                });
+            }
+        }
+        let log = GonioLog {
+            name: Some(d.luminaire().name.clone()),
+            lamp_flux_lm: d.luminaire().lamp_flux_lm,
+            readings,
+            ..GonioLog::default()
+        };
+        let dir = crate::util::test_dir(&format!("fit-log-{}", name.replace('/', "_")));
+        std::fs::write(dir.join("log.csv"), write(&log)).unwrap();
+        let out = crate::util::candela_in(&dir, &["convert", "log.csv", "-o", "out.ies"]);
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let back = candela::cli::load::load(&dir.join("out.ies"))
+            .unwrap()
+            .distribution;
+        let mut worst: f64 = 0.0;
+        for &c in &full {
+            for &g in d.gamma_deg() {
+                let (a, b) = (d.intensity_cd(c, g), back.intensity_cd(c, g));
+                worst = worst.max((a - b).abs() / a.max(0.01 * peak));
+            }
+        }
+        let info = crate::util::candela_in(&dir, &["info", "out.ies", "--json"]);
+        assert!(info.status.success());
+        let v: serde_json::Value = serde_json::from_slice(&info.stdout).unwrap();
+        let flux_back = v["flux_lm"].as_f64().unwrap();
+        let flux = candela::photometry::flux::luminous_flux_lm(&d);
+        let flux_err = (flux_back - flux) / flux;
+        println!(
+            "{name}: symmetry {:?} -> {:?}, worst intensity error {:.4}%, flux {flux:.2} -> {flux_back:.2} lm ({:+.4}%)",
+            d.symmetry(),
+            back.symmetry(),
+            100.0 * worst,
+            100.0 * flux_err
+        );
+        assert!(worst < 1e-3, "{name}: {worst}");
+        assert!(flux_err.abs() < 1e-3, "{name}: {flux_err}");
+    }
+}
+
+#[test]
+fn cli_fit_on_corpus_files_and_fit_json_as_input() {
+    let dir = crate::util::test_dir("fit-corpus");
+    let src = crate::util::fixture("corpus/ies/cu-calc__5_ITL_indoor_quadrant.IES");
+    let out = crate::util::candela_in(
+        &dir,
+        &[
+            "fit",
+            src.to_str().unwrap(),
+            "-o",
+            "fit.json",
+            "--report",
+            "fit.csv",
+            "--degree",
+            "12",
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    println!("{}", String::from_utf8_lossy(&out.stdout));
+    // fit.json loads wherever a photometric file does.
+    let info = crate::util::candela_in(&dir, &["info", "fit.json", "--json"]);
+    assert!(
+        info.status.success(),
+        "{}",
+        String::from_utf8_lossy(&info.stderr)
+    );
+    let conv = crate::util::candela_in(&dir, &["convert", "fit.json", "-o", "fit.ies"]);
+    assert!(
+        conv.status.success(),
+        "{}",
+        String::from_utf8_lossy(&conv.stderr)
+    );
+    let d = corpus("ies/cu-calc__5_ITL_indoor_quadrant.IES");
+    let back = candela::cli::load::load(&dir.join("fit.ies"))
+        .unwrap()
+        .distribution;
+    assert_eq!(back.c_deg(), d.c_deg());
+    assert_eq!(back.gamma_deg(), d.gamma_deg());
+    let text = std::fs::read_to_string(dir.join("fit.json")).unwrap();
+    let f = from_json(&text).unwrap();
+    let worst = f.planes().iter().map(|p| p.max_cd).fold(0.0, f64::max);
+    for (a, b) in back.intensities_cd().iter().zip(d.intensities_cd()) {
+        assert!(
+            (a - b).abs() <= worst + 0.01 * d.max_stored_cd(),
+            "{a} vs {b}"
+        );
+    }
+}
+
+/// Every corpus file that loads fits under `auto` without NaN, reads back from fit.json,
+/// and stays within a few % of its peak (real curves have kinks and cut-offs).
+#[test]
+fn auto_fits_every_corpus_file() {
+    let mut rows = Vec::new();
+    for sub in ["ies", "ldt"] {
+        let mut paths: Vec<_> = std::fs::read_dir(crate::util::fixture(&format!("corpus/{sub}")))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        paths.sort();
+        for p in paths {
+            let Ok(l) = candela::cli::load::load(&p) else {
+                continue;
+            };
+            let d = l.distribution;
+            let (fitted, _) = fit_distribution(&d, &FitOptions::default(), None).unwrap();
+            let text = to_json(&fitted, false);
+            assert!(!text.contains("NaN"));
+            let back = from_json(&text).unwrap();
+            assert_eq!(to_json(&back, false), text);
+            let peak = d.max_stored_cd().max(1e-300);
+            let max_pct =
+                fitted.planes().iter().map(|p| p.max_cd).fold(0.0, f64::max) * 100.0 / peak;
+            let rms_pct =
+                fitted.planes().iter().map(|p| p.rms_cd).fold(0.0, f64::max) * 100.0 / peak;
+            let deg = fitted.planes().iter().map(|p| p.degree).max().unwrap_or(0);
+            let cond = fitted
+                .planes()
+                .iter()
+                .map(|p| p.condition)
+                .fold(0.0, f64::max);
+            let flux_pct = 100.0 * (fitted.flux_fit_lm() - fitted.flux_data_lm())
+                / fitted.flux_data_lm().max(1e-300);
+            rows.push((
+                max_pct,
+                rms_pct,
+                deg,
+                cond,
+                flux_pct,
+                p.file_name().unwrap().to_string_lossy().to_string(),
+            ));
+        }
+    }
+    rows.sort_by(|a, b| b.0.total_cmp(&a.0));
+    println!("max_%   rms_%  degree  cond   flux_%  file");
+    for r in &rows {
+        println!(
+            "{:6.3} {:6.3} {:6} {:7.1} {:+7.3}  {}",
+            r.0, r.1, r.2, r.3, r.4, r.5
+        );
+    }
+    assert!(rows.len() >= 60, "only {} corpus files loaded", rows.len());
+    let median = rows[rows.len() / 2].1;
+    assert!(median < 1.0, "median worst-plane rms {median}%");
+    assert!(rows.iter().all(|r| r.3 < 1e3), "condition number above 1e3");
+    // Measured against the data's own sample values and its interpolated flux.
+    assert!(
+        rows.iter().all(|r| r.0 < 10.0),
+        "a fit misses a sample by 10% of the peak"
+    );
+    assert!(
+        rows.iter().all(|r| r.4.abs() < 10.0),
+        "a fit's flux is 10% off the data's"
+    );
 }

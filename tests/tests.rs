@@ -10,5 +10,6 @@ mod photometry;
 mod plot;
 mod radiosity;
 mod radiosity_cli;
+mod render;
 mod scene;
 mod util;

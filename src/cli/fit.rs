@@ -11,7 +11,6 @@ use std::process::ExitCode;
 
 use super::{CliError, Ctx};
 use crate::fit::{self, DegreeChoice, FitOptions, SweepRow};
-use crate::photometry::Distribution;
 use crate::util::{AtomicOutputs, fixed};
 
 /// Arguments of `candela fit`.
@@ -51,32 +50,6 @@ fn parse_degree(s: &str) -> Result<DegreeChoice, String> {
         .map_err(|_| format!("`{s}` is not a degree: give a whole number or `auto`"))
 }
 
-/// Load a distribution. (Until the common loader lands: the JSON dump of a
-/// `Distribution` only; the IES/LDT/log readers are being written elsewhere.)
-fn load(path: &Path, ctx: &Ctx) -> Result<Distribution, CliError> {
-    let _ = ctx;
-    let bytes = std::fs::read(path).map_err(|e| CliError::io(path, &e))?;
-    let text = String::from_utf8(bytes)
-        .map_err(|_| CliError::in_file(path, "not UTF-8 text (expected a JSON dump)"))?;
-    let d: Distribution = serde_json::from_str(&text).map_err(|e| {
-        CliError::failed(format!(
-            "{}:{}:{}: error: {e}",
-            path.display(),
-            e.line(),
-            e.column()
-        ))
-    })?;
-    // Deserialising bypasses the constructor's checks: run them.
-    Distribution::new(
-        d.c_deg().to_vec(),
-        d.gamma_deg().to_vec(),
-        d.intensities_cd().to_vec(),
-        d.symmetry(),
-        d.luminaire().clone(),
-    )
-    .map_err(|e| CliError::in_file(path, e))
-}
-
 /// The `--report` CSV.
 pub fn report_csv(rows: &[SweepRow]) -> String {
     let mut s = String::from("degree,rms_cd,max_cd,condition,seconds\n");
@@ -103,15 +76,19 @@ fn pct(x: f64, of: f64) -> String {
 
 /// Run `candela fit`.
 pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
-    let path = &args.input;
-    let d = load(path, ctx)?;
+    let loaded = super::load::load(&args.input)?;
+    for w in &loaded.warnings {
+        ctx.warn(&loaded.format_warning(w));
+    }
+    let path = &loaded.display;
+    let d = &loaded.distribution;
     let opt = FitOptions {
         degree: args.degree,
         max_auto_degree: args.max_degree,
         ..FitOptions::default()
     };
     let planes = (!args.planes.is_empty()).then_some(args.planes.as_slice());
-    let (fitted, warnings) = fit::fit_distribution(&d, &opt, planes).map_err(|e| {
+    let (fitted, warnings) = fit::fit_distribution(d, &opt, planes).map_err(|e| {
         if matches!(e, fit::FitError::NoSuchPlane { .. }) {
             CliError::usage(format!("{}: {e}", path.display()))
         } else {
@@ -135,12 +112,15 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         fitted.symmetry(),
         fixed(max_cd, 3)
     ));
-    out.push_str("  C_deg  degree     rms_cd  rms_%     max_cd  max_%  condition   seconds\n");
+    out.push_str(
+        "  C_deg  degree pieces     rms_cd  rms_%     max_cd  max_%  condition   seconds\n",
+    );
     for p in fitted.planes() {
         out.push_str(&format!(
-            "{:>7} {:>7} {:>10} {:>6} {:>10} {:>6} {:>10} {:>9}\n",
+            "{:>7} {:>7} {:>6} {:>10} {:>6} {:>10} {:>6} {:>10} {:>9}\n",
             fixed(p.c_deg, 1),
             p.degree,
+            p.pieces.len(),
             fixed(p.rms_cd, 3),
             pct(p.rms_cd, max_cd),
             fixed(p.max_cd, 3),
@@ -172,7 +152,7 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
             DegreeChoice::Fixed(n) => n,
             DegreeChoice::Auto => args.max_degree,
         };
-        let rows = fit::degree_sweep(&d, last, planes);
+        let rows = fit::degree_sweep(d, last, planes);
         outputs.add(r, report_csv(&rows));
     }
     if let Some(dep) = &args.depfile {

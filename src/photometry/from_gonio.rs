@@ -52,6 +52,8 @@ pub struct LogHeader {
     pub luminous_height_m: f64,
     /// Calibration factor of the meter (1 if absent).
     pub meter_factor: Option<f64>,
+    /// Other header lines (key, value), in file order; kept as keywords.
+    pub keywords: Vec<(String, String)>,
 }
 
 /// One reading.
@@ -78,6 +80,37 @@ pub struct GonioInput {
     pub header: LogHeader,
     /// Readings in file order.
     pub readings: Vec<LogReading>,
+}
+
+impl From<&candela_formats::gonio::GonioLog> for GonioInput {
+    /// The reader's record as conversion input (absent dimensions are 0).
+    fn from(log: &candela_formats::gonio::GonioLog) -> Self {
+        GonioInput {
+            header: LogHeader {
+                name: log.name.clone().unwrap_or_default(),
+                manufacturer: log.manufacturer.clone().unwrap_or_default(),
+                distance_m: log.distance_m,
+                lamp_flux_lm: log.lamp_flux_lm,
+                luminous_width_m: log.luminous_width_m.unwrap_or(0.0),
+                luminous_length_m: log.luminous_length_m.unwrap_or(0.0),
+                luminous_height_m: log.luminous_height_m.unwrap_or(0.0),
+                meter_factor: log.meter_factor,
+                keywords: log.other_metadata.clone(),
+            },
+            readings: log
+                .readings
+                .iter()
+                .map(|r| LogReading {
+                    c_deg: r.c_deg,
+                    gamma_deg: r.gamma_deg,
+                    lux: r.lux,
+                    distance_m: r.distance_m,
+                    incidence_deg: r.incidence_deg,
+                    line: r.line,
+                })
+                .collect(),
+        }
+    }
 }
 
 /// How to convert.
@@ -131,7 +164,7 @@ pub struct GonioConversion {
     pub repeats: Vec<RepeatedReading>,
     /// Grid points filled by interpolation.
     pub filled_points: usize,
-    /// Luminaire flux, lm (exact integral of the grid's linear interpolation).
+    /// Luminaire flux, lm (exact integral of the grid's bilinear interpolation).
     pub flux_lm: f64,
     /// Light output ratio: flux over the declared lamp flux.
     pub lor: Option<f64>,
@@ -618,6 +651,7 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
     info.manufacturer = h.manufacturer.clone();
     info.lamp_flux_lm = h.lamp_flux_lm;
     info.luminous_shape = luminous_shape;
+    info.keywords = h.keywords.clone();
     info.source = SourceFormat {
         format: "gonio".into(),
         version: "1".into(),
