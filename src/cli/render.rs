@@ -1,18 +1,122 @@
-//! `candela render`. (Being built.)
+//! `candela render SCENE.toml -o OUT.png`: solve (unless restarted from a dump) with the
+//! histogram gate, and render one view.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use super::{CliError, Ctx};
+use crate::pipeline::{self, RenderRequest};
+use crate::render::falsecolor::Quantity;
+use crate::render::tonemap::Exposure;
 
 /// Arguments of `candela render`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Inputs.
-    pub inputs: Vec<std::path::PathBuf>,
+    /// The scene file (TOML).
+    pub scene: PathBuf,
+    /// The picture: `.png` (tone-mapped sRGB, or false colour with --false-color) or `.hdr`
+    /// (linear luminance, cd/m^2 per channel).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    /// Write every stage's artifact into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub dump: Option<PathBuf>,
+    /// Restart from a dump: reuse its mesh and radiosities, render only (no solve).
+    #[arg(long, value_name = "DIR")]
+    pub from: Option<PathBuf>,
+    /// Stop rule, e.g. `histogram:1%,error:1%` (the default), `histogram:1%` (the method's
+    /// rule alone; warns when its estimated error is larger), `error:0.5%`.
+    #[arg(long, value_name = "RULE")]
+    pub stop: Option<String>,
+    /// Histogram checkpoint every K iterations of the solver (default: one sweep for
+    /// progressive refinement, every iteration for conjugate gradient).
+    #[arg(long, value_name = "K")]
+    pub every: Option<usize>,
+    /// Solver: auto (conjugate gradient when its matrix fits in memory), progressive or
+    /// conjugate-gradient (default: the scene's `[solve] solver`, else auto).
+    #[arg(long, value_name = "NAME")]
+    pub solver: Option<String>,
+    /// The view to render (a `[[view]]` name; default the first).
+    #[arg(long, value_name = "NAME")]
+    pub view: Option<String>,
+    /// Write a false-colour view of luminance or illuminance instead of the tone-mapped one.
+    #[arg(long, value_name = "QUANTITY", value_parser = parse_quantity)]
+    pub false_color: Option<Quantity>,
+    /// Luminance shown as white, cd/m^2 (default: automatic, the log-average at 18% grey);
+    /// with --false-color, the top of the scale (in cd/m^2 or lx).
+    #[arg(long, value_name = "X")]
+    pub exposure: Option<f64>,
+    /// Print a JSON report (timings per stage, peak memory, final errors) on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Write a make depfile listing every file read.
+    #[arg(long, value_name = "FILE")]
+    pub depfile: Option<PathBuf>,
+    /// Worker threads (default: all cores); results are the same at any count.
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+}
+
+/// `luminance` or `illuminance`.
+pub fn parse_quantity(s: &str) -> Result<Quantity, String> {
+    match s {
+        "luminance" => Ok(Quantity::Luminance),
+        "illuminance" => Ok(Quantity::Illuminance),
+        _ => Err(format!("`{s}` is not luminance or illuminance")),
+    }
+}
+
+/// Check an exposure value.
+pub fn exposure(x: Option<f64>) -> Result<Option<f64>, CliError> {
+    match x {
+        Some(v) if !(v.is_finite() && v > 0.0) => Err(CliError::usage(format!(
+            "--exposure must be a positive number, not {v}"
+        ))),
+        v => Ok(v),
+    }
 }
 
 /// Run `candela render`.
 pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
-    let _ = (args, ctx);
-    Err(CliError::failed("error: `candela render` is not built yet"))
+    let exposure_value = exposure(args.exposure)?;
+    if args.every == Some(0) {
+        return Err(CliError::usage("--every must be at least 1"));
+    }
+    let req = RenderRequest {
+        scene: args.scene.clone(),
+        output: args.output.clone(),
+        dump: args.dump.clone(),
+        from: args.from.clone(),
+        stop: args.stop.clone(),
+        every: args.every,
+        solver: args.solver.clone(),
+        view: args.view.clone(),
+        false_color: args.false_color,
+        exposure: match (args.false_color, exposure_value) {
+            (None, Some(w)) => Exposure::White(w),
+            _ => Exposure::Auto,
+        },
+        false_color_top: args.false_color.and(exposure_value),
+        depfile: args.depfile.clone(),
+        quiet: ctx.quiet,
+    };
+    let run = || pipeline::render(&req).map_err(|e| CliError::failed(e.0));
+    let outcome = match args.threads {
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build()
+            .map_err(|e| CliError::failed(format!("error: cannot start {n} threads: {e}")))?
+            .install(run),
+        None => run(),
+    }?;
+    for w in &outcome.report.warnings {
+        ctx.warn(w);
+    }
+    if args.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&outcome.report).expect("report serialises")
+        );
+    }
+    Ok(ExitCode::SUCCESS)
 }

@@ -303,17 +303,12 @@ fn progressive(ctx: &Ctx, opts: &SolveOptions, mut gate: Option<&mut dyn Checkpo
                     error_estimate: err,
                 });
             }
+            // The gate sees the shot radiosities without the ambient term (see
+            // render::gate), once per sweep: at the first check after each sweep boundary.
             if let Some(g) = gate.as_deref_mut()
-                && shots.is_multiple_of(sweep)
+                && shots % sweep.max(check_every) < check_every
             {
-                let u: [f64; 3] = std::array::from_fn(|c| unshot.iter().map(|u| u[c]).sum());
-                let amb = ctx.ambient(u);
-                let shown: Vec<[f64; 3]> = b
-                    .iter()
-                    .zip(ctx.rho)
-                    .map(|(x, r)| std::array::from_fn(|c| x[c] + r[c] * amb[c]))
-                    .collect();
-                hist_ok = Some(g.checkpoint(shots, &shown));
+                hist_ok = Some(g.checkpoint(shots, &b));
             }
             if let Some(r) = opts.stop.check(&p, hist_ok) {
                 if log.last().is_none_or(|l: &LogEntry| l.iteration != shots) {

@@ -93,8 +93,9 @@ impl fmt::Display for StopReason {
 }
 
 /// The render's histogram gate, as seen by the solver: called at checkpoints with the
-/// displayed exitance (ambient term included) per patch and channel; returns whether the
-/// histogram criterion holds now.
+/// exitance per patch and channel *without* the ambient term (with it, the mean of a closed
+/// uniform room never changes, so the gate would fire at once; see `render::gate`); returns
+/// whether the histogram criterion holds now.
 pub trait Checkpoint {
     /// `true` when the image has settled (its histogram changed by less than the rule's
     /// threshold since the previous checkpoint).

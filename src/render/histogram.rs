@@ -5,8 +5,10 @@
 //! be fixed before the brightness is known (analytic_cases.md AC-13). The mean of a region is
 //! the plain mean of its pixels' luminance, computed from the pixel values (not from bins), in
 //! pixel order, so it is exact and reproducible. The 256-bin histogram is for `histogram.csv`:
-//! log-spaced bins over a range fixed once per run ([`Histogram::fixed_range`]) and never
-//! re-normalised between checkpoints, so histograms of different checkpoints compare bin by bin.
+//! log-spaced bins over one range ([`Histogram::fixed_range`], five decades below and above
+//! the brightest pixel) set once and used for every region, so the columns compare bin by bin.
+//! The gate's decision never depends on the bins, so no exposure or range choice can fake a
+//! settled image.
 //!
 //! Regions (all fixed per view, computed once, independent of the radiosities):
 //! the whole image; every pixel whose visible surface belongs to a named object (`table`);
@@ -298,9 +300,8 @@ pub struct Histogram {
 }
 
 impl Histogram {
-    /// The range used for a whole run, fixed once from a reference frame (the direct-only
-    /// image at the first checkpoint): from 1e-3 times its brightest seen pixel to 10 times
-    /// it, five decades, so later (brighter) checkpoints stay inside.
+    /// The range for a run, set once from a reference frame: from 1e-3 times its brightest
+    /// pixel to 10 times it (five decades), so brighter frames of the same run stay inside.
     pub fn fixed_range(frame: &Frame) -> (f64, f64) {
         let mx = (0..frame.luminance_cd_m2.len())
             .map(|i| frame.luminance(i))

@@ -11,6 +11,8 @@ use glam::DVec3;
 use crate::util;
 
 mod gate;
+mod makefile;
+mod pipeline;
 
 /// Add an `nu` x `nv` grid of quads spanning origin + [0,1]u + [0,1]v (counter-clockwise seen
 /// from `u x v`), vertices shared inside the face.

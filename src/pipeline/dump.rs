@@ -1,0 +1,301 @@
+//! `--dump DIR` and `--from DIR`: every artifact a run computed, in readable files.
+//!
+//! | file | stage | content |
+//! |---|---|---|
+//! | `luminaire-NAME.json` | photometry | the normalised distribution (photometry dump) |
+//! | `luminaire-NAME-polar.svg` | photometry | polar diagram, C0-C180 and C90-C270 |
+//! | `mesh.obj`, `mesh.json` | mesh | patches (the JSON reads back exactly) |
+//! | `direct.csv` | direct | `patch,object,direct_lux` |
+//! | `radiosity.csv` | solve | `patch,object,exitance_{r,g,b}_lm_m2,illuminance_lux` |
+//! | `convergence.csv`, `.svg` | solve + gate | one row per checkpoint (see `render::gate`) |
+//! | `histogram.csv` | render | 256 log bins of luminance per region |
+//! | `render.png`, `render.hdr` | render | tone-mapped picture; linear luminance, cd/m^2 |
+//! | `falsecolor-luminance.png`, `falsecolor-illuminance.png` | render | false colour |
+//!
+//! Numbers in `direct.csv` and `radiosity.csv` are written in Rust's shortest round-trip
+//! form (`-0` as `0`), so `--from` reads back exactly the values the solve produced.
+//! Nothing is computed for a dump that was not asked for.
+
+use std::path::{Path, PathBuf};
+
+use super::PipelineError;
+use super::chart::convergence_svg;
+use super::report::histogram_csv;
+use crate::mesh::Mesh;
+use crate::photometry::Distribution;
+use crate::radiosity::{Direct, Radiosity};
+use crate::render::falsecolor::{self, Quantity};
+use crate::render::gate::Gate;
+use crate::render::histogram::{Histogram, RegionMask};
+use crate::render::shade::luma;
+use crate::render::{Frame, Visibility, output, tonemap};
+use crate::util::AtomicOutputs;
+
+/// The files of a dump, collected in memory and committed with the run's other outputs.
+#[derive(Debug, Default)]
+pub struct Dump {
+    dir: Option<PathBuf>,
+    files: Vec<(String, Vec<u8>)>,
+}
+
+/// A float in shortest round-trip form, `-0` as `0`.
+pub fn num(x: f64) -> String {
+    if x == 0.0 { "0".into() } else { format!("{x}") }
+}
+
+/// A file name part from a luminaire name: letters, digits, `-`, `_`, `.`; others `_`.
+fn safe(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "-_.".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+/// Total illuminance per patch: exitance / reflectance (photometric), or the direct
+/// illuminance where a patch reflects nothing (its exitance says nothing about what falls
+/// on it).
+pub fn illuminance_of(mesh: &Mesh, r: &Radiosity) -> Vec<f64> {
+    mesh.patches
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let rho = luma(p.reflectance);
+            if rho > 0.0 {
+                luma(r.exitance[i]) / rho
+            } else {
+                r.direct_lux.get(i).copied().unwrap_or(0.0)
+            }
+        })
+        .collect()
+}
+
+impl Dump {
+    /// A dump into `dir`, or a no-op without one.
+    pub fn new(dir: Option<PathBuf>) -> Self {
+        Dump {
+            dir,
+            files: Vec::new(),
+        }
+    }
+    /// Whether anything will be written.
+    pub fn enabled(&self) -> bool {
+        self.dir.is_some()
+    }
+    fn add(&mut self, name: impl Into<String>, bytes: impl Into<Vec<u8>>) {
+        self.files.push((name.into(), bytes.into()));
+    }
+    /// File names queued so far (relative to the folder).
+    pub fn paths(&self) -> impl Iterator<Item = &str> {
+        self.files.iter().map(|(n, _)| n.as_str())
+    }
+
+    /// The normalised photometry and its polar diagram.
+    pub fn luminaire(&mut self, name: &str, d: &Distribution) {
+        if !self.enabled() {
+            return;
+        }
+        let base = format!("luminaire-{}", safe(name));
+        self.add(format!("{base}.json"), crate::photometry::dump::to_json(d));
+        let curves = crate::plot::Curves {
+            measured: d,
+            measured_gamma_deg: d.gamma_deg(),
+            fit: None,
+        };
+        let opts = crate::plot::PlotOptions::for_luminaire(d.luminaire());
+        self.add(
+            format!("{base}-polar.svg"),
+            crate::plot::polar_svg(&curves, &opts),
+        );
+    }
+
+    /// mesh.obj and mesh.json.
+    pub fn mesh(&mut self, mesh: &Mesh) {
+        if !self.enabled() {
+            return;
+        }
+        self.add("mesh.obj", crate::mesh::dump::to_obj(mesh));
+        self.add("mesh.json", crate::mesh::dump::to_json(mesh));
+    }
+
+    /// direct.csv.
+    pub fn direct(&mut self, mesh: &Mesh, d: &Direct) {
+        if !self.enabled() {
+            return;
+        }
+        let mut s = String::from("patch,object,direct_lux\n");
+        for (i, (p, e)) in mesh.patches.iter().zip(&d.lux).enumerate() {
+            s.push_str(&format!(
+                "{i},{},{}\n",
+                object_name(mesh, p.object),
+                num(*e)
+            ));
+        }
+        self.add("direct.csv", s);
+    }
+
+    /// radiosity.csv, convergence.csv and convergence.svg.
+    pub fn solved(&mut self, mesh: &Mesh, r: &Radiosity, gate: &Gate) {
+        if !self.enabled() {
+            return;
+        }
+        let lux = illuminance_of(mesh, r);
+        let mut s = String::from(
+            "patch,object,exitance_r_lm_m2,exitance_g_lm_m2,exitance_b_lm_m2,illuminance_lux\n",
+        );
+        for (i, p) in mesh.patches.iter().enumerate() {
+            let m = r.exitance[i];
+            s.push_str(&format!(
+                "{i},{},{},{},{},{}\n",
+                object_name(mesh, p.object),
+                num(m[0]),
+                num(m[1]),
+                num(m[2]),
+                num(lux[i])
+            ));
+        }
+        self.add("radiosity.csv", s);
+        self.add("convergence.csv", gate.csv());
+        self.add("convergence.svg", convergence_svg(gate));
+    }
+
+    /// The pictures and histogram.csv of the final frame.
+    pub fn images(&mut self, frame: &Frame, vis: &Visibility, masks: &[RegionMask]) {
+        if !self.enabled() {
+            return;
+        }
+        let (w, h) = (frame.width, frame.height);
+        let (rgb, _) = tonemap::tonemap(frame, tonemap::Exposure::Auto);
+        if let Ok(png) = output::png_bytes(&rgb, w, h) {
+            self.add("render.png", png);
+        }
+        self.add(
+            "render.hdr",
+            output::hdr_bytes(&frame.luminance_cd_m2, w, h),
+        );
+        for (q, name) in [
+            (Quantity::Luminance, "luminance"),
+            (Quantity::Illuminance, "illuminance"),
+        ] {
+            let (rgb, fw, _) = falsecolor::falsecolor(frame, vis, q, None);
+            if let Ok(png) = output::png_bytes(&rgb, fw, h) {
+                self.add(format!("falsecolor-{name}.png"), png);
+            }
+        }
+        let range = Histogram::fixed_range(frame);
+        let hists: Vec<Histogram> = masks
+            .iter()
+            .map(|m| Histogram::of(frame, m, range))
+            .collect();
+        let names: Vec<String> = masks.iter().map(|m| m.name.clone()).collect();
+        self.add("histogram.csv", histogram_csv(&names, &hists));
+    }
+
+    /// Drop queued files whose name matches.
+    pub fn forget(&mut self, drop: impl Fn(&str) -> bool) {
+        self.files.retain(|(n, _)| !drop(n));
+    }
+
+    /// Queue every file into `out` under the dump folder.
+    pub fn commit_into(&self, out: &mut AtomicOutputs) {
+        if let Some(dir) = &self.dir {
+            for (name, bytes) in &self.files {
+                out.add(dir.join(name), bytes.clone());
+            }
+        }
+    }
+}
+
+fn object_name(mesh: &Mesh, o: u32) -> &str {
+    mesh.objects
+        .get(o as usize)
+        .map(String::as_str)
+        .unwrap_or("unknown")
+}
+
+/// What `--from` reads back: the mesh, exitance and illuminance per patch, files read.
+pub type SolvedDump = (Mesh, Vec<[f64; 3]>, Vec<f64>, Vec<PathBuf>);
+
+/// Read a dump's mesh and radiosities for `--from`.
+pub fn read_solved(dir: &Path) -> Result<SolvedDump, PipelineError> {
+    let mesh_path = dir.join("mesh.json");
+    let text = std::fs::read_to_string(&mesh_path).map_err(|e| {
+        PipelineError::in_file(&mesh_path, format!("cannot read the dumped mesh: {e}"))
+    })?;
+    let mesh = crate::mesh::dump::from_json(&text)
+        .map_err(|e| PipelineError::in_file(&mesh_path, e.message))?;
+    let rad_path = dir.join("radiosity.csv");
+    let text = std::fs::read_to_string(&rad_path).map_err(|e| {
+        PipelineError::in_file(
+            &rad_path,
+            format!("cannot read the dumped radiosities: {e}"),
+        )
+    })?;
+    let (exitance, lux) = parse_radiosity_csv(&text, &rad_path, mesh.patches.len())?;
+    Ok((mesh, exitance, lux, vec![mesh_path, rad_path]))
+}
+
+/// Parse radiosity.csv: one row per patch, in patch order.
+pub fn parse_radiosity_csv(
+    text: &str,
+    path: &Path,
+    patches: usize,
+) -> Result<(Vec<[f64; 3]>, Vec<f64>), PipelineError> {
+    let mut ex = Vec::with_capacity(patches);
+    let mut lux = Vec::with_capacity(patches);
+    let at = |line: usize, col: usize, msg: String| {
+        PipelineError(format!("{}:{line}:{col}: error: {msg}", path.display()))
+    };
+    for (k, line) in text.lines().enumerate().skip(1) {
+        let ln = k + 1;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let fields: Vec<&str> = line.split(',').collect();
+        if fields.len() != 6 {
+            return Err(at(
+                ln,
+                1,
+                format!("expected 6 fields, found {}", fields.len()),
+            ));
+        }
+        let mut col = 1;
+        let mut vals = [0.0; 5];
+        for (j, f) in fields.iter().enumerate() {
+            if j == 0 {
+                if f.trim().parse::<usize>().ok() != Some(ex.len()) {
+                    return Err(at(
+                        ln,
+                        col,
+                        format!("expected patch {}, found `{f}`", ex.len()),
+                    ));
+                }
+            } else if j >= 2 {
+                let v: f64 = f
+                    .trim()
+                    .parse()
+                    .ok()
+                    .filter(|v: &f64| v.is_finite())
+                    .ok_or_else(|| at(ln, col, format!("`{f}` is not a finite number")))?;
+                vals[j - 2] = v;
+            }
+            col += f.len() + 1;
+        }
+        ex.push([vals[0], vals[1], vals[2]]);
+        lux.push(vals[3]);
+    }
+    if ex.len() != patches {
+        return Err(PipelineError::in_file(
+            path,
+            format!(
+                "{} rows, but the dumped mesh has {patches} patches",
+                ex.len()
+            ),
+        ));
+    }
+    Ok((ex, lux))
+}
