@@ -107,6 +107,10 @@ pub fn run(dir: &Path, quiet: bool) -> Result<(RenderOutcome, Vec<PathBuf>), Pip
             "The luminaire's intensity distribution (polar)",
         ),
         (
+            "luminaire-downlight-fit-polar.svg",
+            "The polynomial fit over the measurement (fit JSON and residuals beside it)",
+        ),
+        (
             "convergence.svg",
             "Mean luminance per region and its change per checkpoint",
         ),

@@ -4,6 +4,7 @@
 //! |---|---|---|
 //! | `luminaire-NAME.json` | photometry | the normalised distribution (photometry dump) |
 //! | `luminaire-NAME-polar.svg` | photometry | polar diagram, C0-C180 and C90-C270 |
+//! | `luminaire-NAME-fit.json`, `-fit-residuals.csv`, `-fit-polar.svg` | fit | Legendre fit (auto degree), residuals at the measured angles, fit over measurement |
 //! | `mesh.obj`, `mesh.json` | mesh | patches (the JSON reads back exactly) |
 //! | `direct.csv` | direct | `patch,object,direct_lux` |
 //! | `radiosity.csv` | solve | `patch,object,exitance_{r,g,b}_lm_m2,illuminance_lux` |
@@ -111,6 +112,43 @@ impl Dump {
             format!("{base}-polar.svg"),
             crate::plot::polar_svg(&curves, &opts),
         );
+        // The polynomial fit (auto degree) with its residuals at the measured angles, and
+        // the polar diagram of fit over measurement. A distribution that cannot be fitted
+        // gets no fit files (the render never uses the fit; it reads the measurement).
+        if let Ok((fitted, _)) =
+            crate::fit::fit_distribution(d, &crate::fit::FitOptions::default(), None)
+        {
+            self.add(
+                format!("{base}-fit.json"),
+                crate::fit::json::to_json(&fitted, false),
+            );
+            let mut csv = String::from("c_deg,gamma_deg,measured_cd,fit_cd,residual_cd\n");
+            for (i, &c) in d.c_deg().iter().enumerate() {
+                for &g in d.gamma_deg() {
+                    use crate::photometry::IntensityModel;
+                    let m = d.plane_intensity_cd(i, g);
+                    let f = fitted.intensity_cd(c, g);
+                    csv.push_str(&format!(
+                        "{},{},{},{},{}\n",
+                        num(c),
+                        num(g),
+                        num(m),
+                        num(f),
+                        num(f - m)
+                    ));
+                }
+            }
+            self.add(format!("{base}-fit-residuals.csv"), csv);
+            let curves = crate::plot::Curves {
+                measured: d,
+                measured_gamma_deg: d.gamma_deg(),
+                fit: Some(&fitted),
+            };
+            self.add(
+                format!("{base}-fit-polar.svg"),
+                crate::plot::polar_svg(&curves, &opts),
+            );
+        }
     }
 
     /// mesh.obj and mesh.json.

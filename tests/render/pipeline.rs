@@ -212,6 +212,8 @@ fn demo_writes_every_stage_and_a_report() {
         "luminaire.ldt",
         "luminaire-downlight.json",
         "luminaire-downlight-polar.svg",
+        "luminaire-downlight-fit.json",
+        "luminaire-downlight-fit-residuals.csv",
         "mesh.obj",
         "mesh.json",
         "direct.csv",
@@ -341,4 +343,44 @@ fn demo_room_histogram_alone_versus_default_versus_converged() {
         assert_eq!(gate_rows(&both), gate_rows(&again));
         assert!(gate_rows(&both).iter().any(|r| r.3), "the gate stopped");
     }
+}
+
+#[test]
+fn same_bytes_at_any_thread_count() {
+    let dir = util::test_dir("render_threads");
+    let scene = util::fixture("render/isotropic_floor.toml");
+    let scene = scene.to_str().unwrap();
+    for n in ["1", "2"] {
+        run_ok(
+            &dir,
+            &[
+                "render",
+                scene,
+                "-o",
+                &format!("t{n}.hdr"),
+                "--dump",
+                &format!("d{n}"),
+                "--threads",
+                n,
+                "--quiet",
+            ],
+        );
+    }
+    for f in [
+        "radiosity.csv",
+        "direct.csv",
+        "render.png",
+        "histogram.csv",
+        "mesh.json",
+    ] {
+        assert_eq!(
+            std::fs::read(dir.join("d1").join(f)).unwrap(),
+            std::fs::read(dir.join("d2").join(f)).unwrap(),
+            "{f}"
+        );
+    }
+    assert_eq!(
+        std::fs::read(dir.join("t1.hdr")).unwrap(),
+        std::fs::read(dir.join("t2.hdr")).unwrap()
+    );
 }
