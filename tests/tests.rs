@@ -9,6 +9,6 @@ mod formats_ldt;
 mod photometry;
 mod plot;
 mod radiosity;
-mod scene;
 mod render;
+mod scene;
 mod util;
