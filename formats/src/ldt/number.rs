@@ -93,12 +93,22 @@ pub(crate) fn parse_number(tok: &str) -> Result<Number, NumberError> {
 /// (A test checks that both give the same answers.)
 #[inline]
 fn simple(b: &[u8]) -> Option<Number> {
-    let (negative, mut i) = match b.first()? {
-        b'-' => (true, 1),
-        b'+' => (false, 1),
-        _ => (false, 0),
-    };
+    match scan_simple(b, 0) {
+        (end, n) if end == b.len() => n,
+        _ => None,
+    }
+}
+
+/// Scan `[-+]digits[.digits]` from `b[i]` on: where the scan stopped, and the number if
+/// what was scanned is one (at most 15 digits). The tokenizer calls this directly, so a
+/// token that ends where the scan stopped is read in the same pass that finds its end.
+#[inline]
+pub(crate) fn scan_simple(b: &[u8], mut i: usize) -> (usize, Option<Number>) {
     let n = b.len();
+    let negative = i < n && b[i] == b'-';
+    if i < n && (b[i] == b'-' || b[i] == b'+') {
+        i += 1;
+    }
     // Wrapping arithmetic: a mantissa too long to be exact is rejected below anyway.
     let mut mantissa: u64 = 0;
     let int_start = i;
@@ -124,15 +134,16 @@ fn simple(b: &[u8]) -> Option<Number> {
         frac_len = i - frac_start;
     }
     // Leading zeros count as digits here, which only sends more tokens to the grammar.
-    if i != n || int_len + frac_len == 0 || int_len + frac_len > 15 {
-        return None;
+    if int_len + frac_len == 0 || int_len + frac_len > 15 {
+        return (i, None);
     }
     let v = mantissa as f64 / POW10[frac_len];
-    Some(Number {
+    let number = Number {
         value: if negative { -v } else { v },
         comma: sep == Some(b','),
         integral: sep.is_none(),
-    })
+    };
+    (i, Some(number))
 }
 
 /// The full grammar (exponents, long mantissas) and the error cases.

@@ -9,7 +9,7 @@
 //! was reading. Counts are checked against what is left of the file before anything is
 //! allocated, so a file that claims 10^9 C-planes fails at once.
 
-use super::number::{Number, NumberError, parse_number};
+use super::number::{Number, NumberError, parse_number, scan_simple};
 use super::{LampSet, LdtFile};
 use crate::diag::{ParseError, Parsed, Pos, Warning};
 use crate::text;
@@ -696,7 +696,7 @@ impl<'a> Reader<'a> {
                 format!("file ended at line {line} while reading {}", field()),
             ));
         };
-        match parse_number(tok.text) {
+        match tok.number.map_or_else(|| parse_number(tok.text), Ok) {
             Ok(n) => {
                 if n.comma {
                     self.note_comma(tail.pos_of(&tok), &field);
@@ -723,6 +723,8 @@ impl<'a> Reader<'a> {
 #[derive(Clone, Copy)]
 struct Token<'a> {
     text: &'a str,
+    /// The value, when the one-pass scan could read it (else the grammar reads `text`).
+    number: Option<Number>,
     /// Byte offset of the token in the text.
     start: usize,
     /// Its 1-based line, and the byte offset where that line starts.
@@ -799,13 +801,19 @@ impl<'a> Tail<'a> {
             return None;
         }
         let start = i;
-        while i < b.len() && (b[i] > b' ' || !b[i].is_ascii_whitespace()) {
-            i += 1;
+        let (stop, mut number) = scan_simple(b, start);
+        i = stop;
+        if i < b.len() && (b[i] > b' ' || !b[i].is_ascii_whitespace()) {
+            number = None; // more follows: the grammar decides
+            while i < b.len() && (b[i] > b' ' || !b[i].is_ascii_whitespace()) {
+                i += 1;
+            }
         }
         self.at = i;
         let tok = Token {
             // Cut at ASCII bytes only, so always on character boundaries.
             text: &self.text[start..i],
+            number,
             start,
             line: self.line,
             line_start: self.line_start,
