@@ -9,6 +9,7 @@ mod formats_ldt;
 mod photometry;
 mod plot;
 mod radiosity;
+mod radiosity_cli;
 mod render;
 mod scene;
 mod util;
