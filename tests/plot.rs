@@ -491,3 +491,53 @@ fn cli_plot_overlays_a_fit_json_on_a_real_file() {
     assert!(String::from_utf8_lossy(&run.stderr).contains("bad.json:"));
     assert!(!dir.join("x.svg").exists());
 }
+
+/// The texts inside `<g class="{class}">` as (x, fill, content).
+fn texts_in(svg: &str, class: &str) -> Vec<(f64, String, String)> {
+    let doc = usvg::roxmltree::Document::parse(svg).unwrap();
+    doc.descendants()
+        .filter(|n| n.has_tag_name("g") && n.attribute("class") == Some(class))
+        .flat_map(|g| g.descendants().filter(|n| n.has_tag_name("text")))
+        .map(|t| {
+            (
+                t.attribute("x").unwrap().parse().unwrap(),
+                t.attribute("fill").unwrap_or("").to_string(),
+                t.text().unwrap_or("").to_string(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn polar_halves_are_labelled_on_their_sides() {
+    let d = asymmetric();
+    let opts = options(&d, vec![PlanePair::C0_C180, PlanePair::C90_C270]);
+    let c = curves(&d);
+    let lay = polar_layout(&c, &opts);
+    let svg = polar_svg(&c, &opts);
+    let halves = texts_in(&svg, "halves");
+    let side = |label: &str| -> (f64, String) {
+        let t = halves
+            .iter()
+            .find(|t| t.2 == label)
+            .unwrap_or_else(|| panic!("no half label {label}: {halves:?}"));
+        (t.0, t.1.clone())
+    };
+    for (label, right, color) in [
+        ("C0", true, "#d55e00"),
+        ("C180", false, "#d55e00"),
+        ("C90", true, "#0072b2"),
+        ("C270", false, "#0072b2"),
+    ] {
+        let (x, fill) = side(label);
+        assert_eq!(x > lay.cx, right, "{label} at x {x}, centre {}", lay.cx);
+        // Near the rim, not at the centre.
+        assert!((x - lay.cx).abs() > 0.8 * lay.radius_px, "{label} at x {x}");
+        assert_eq!(fill, color, "{label} in its pair's colour");
+    }
+    assert_eq!(halves.len(), 4);
+    // Thumbnails stay bare.
+    let mut thumb = opts.clone();
+    thumb.thumbnail = true;
+    assert!(texts_in(&polar_svg(&c, &thumb), "halves").is_empty());
+}

@@ -192,6 +192,27 @@ fn draw_grid(svg: &mut Svg, lay: &PolarLayout, opts: &PlotOptions) {
             &fixed(v, lay.ticks.decimals),
         );
     }
+    // Which half is which, as datasheets print it: each pair's C half just above the
+    // horizontal inside the right rim, its C + 180 half inside the left rim, in the pair's
+    // colour (one row per pair).
+    svg.end_group();
+    svg.group("class=\"halves\" font-size=\"10\"");
+    for (k, pair) in opts.planes.iter().enumerate() {
+        let color = PLANE_COLORS[k % PLANE_COLORS.len()];
+        let y = cy - 6.0 - 12.0 * k as f64;
+        let halo = "stroke=\"#ffffff\" stroke-width=\"2.5\" paint-order=\"stroke\"";
+        for (c, right) in [(pair.c_deg, true), (pair.c_deg + 180.0, false)] {
+            let (x, anchor) = if right {
+                (cx + big - 4.0, Anchor::End)
+            } else {
+                (cx - big + 4.0, Anchor::Start)
+            };
+            let label = format!("C{}", super::angle_label(c));
+            svg.text_styled(x, y, 10.0, anchor, color, halo, &label);
+        }
+    }
+    svg.end_group();
+    svg.group("class=\"labels\" font-size=\"10\"");
     let unit_y = lay.title_h + 10.0;
     svg.text(10.0, unit_y, 11.0, Anchor::Start, opts.scale.unit.label());
     svg.end_group();
