@@ -165,15 +165,26 @@ pub fn cartesian_svg(curves: &Curves, opts: &PlotOptions) -> Result<String, Plot
             let model = curves.fit.unwrap_or(curves.measured);
             let pts = pair_points(model, pair.c_deg, &gammas, per_cd);
             let dash = plane_dash(k);
-            let legend =
-                move |(x, y): (i32, i32)| PathElement::new(vec![(x, y), (x + 24, y)], style);
             if dash.is_empty() {
+                let legend =
+                    move |(x, y): (i32, i32)| PathElement::new(vec![(x, y), (x + 24, y)], style);
                 chart
                     .draw_series(LineSeries::new(pts, style))
                     .map_err(backend)?
                     .label(pair.label())
                     .legend(legend);
             } else {
+                // The legend sample carries the curve's dash, or a dashed curve would be
+                // listed as a solid one.
+                let (on, off) = (dash[0] as u32, dash[1] as u32);
+                let legend = move |(x, y): (i32, i32)| {
+                    plotters::element::DashedPathElement::new(
+                        vec![(x, y), (x + 24, y)],
+                        on,
+                        off,
+                        style,
+                    )
+                };
                 chart
                     .draw_series(DashedLineSeries::new(
                         pts,

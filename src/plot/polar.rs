@@ -95,12 +95,20 @@ pub fn polar_layout(curves: &Curves, opts: &PlotOptions) -> PolarLayout {
 /// The polar diagram as SVG text. Same curves and options, same bytes.
 pub fn polar_svg(curves: &Curves, opts: &PlotOptions) -> String {
     let lay = polar_layout(curves, opts);
-    let name = &curves.measured.info().name;
-    let mut svg = Svg::new(
-        lay.width,
-        lay.height,
-        &format!("Polar intensity diagram: {name}"),
-    );
+    // The same name as the visible title (which the caller may have given a fallback,
+    // e.g. the file name), then the luminaire's own; never a dangling colon.
+    let name = opts
+        .title
+        .as_ref()
+        .map(|t| t.name.trim())
+        .filter(|n| !n.is_empty())
+        .unwrap_or(curves.measured.info().name.trim());
+    let doc_title = if name.is_empty() {
+        "Polar intensity diagram".to_string()
+    } else {
+        format!("Polar intensity diagram: {name}")
+    };
+    let mut svg = Svg::new(lay.width, lay.height, &doc_title);
     svg.rect(0.0, 0.0, lay.width, lay.height, "#ffffff");
     if let (Some(t), false) = (&opts.title, opts.thumbnail) {
         svg.group("class=\"title\"");
