@@ -484,6 +484,51 @@ fn cli_plot_overlays_a_fit_json_on_a_real_file() {
     assert!(svg.contains(">fit</text>"));
     let dep = std::fs::read_to_string(dir.join("fit.d")).unwrap();
     assert!(dep.contains("fit.json") && dep.contains("cu-calc__1_RAB_roadway_quadrant.IES"));
+    // The matching fit: no warning. Another luminaire's fit: drawn, with a warning.
+    assert!(
+        !String::from_utf8_lossy(&run.stderr).contains("another luminaire"),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let other = crate::util::fixture("corpus/ies/cu-calc__1_RAB_roadway_quadrant.IES");
+    let mut o = candela::cli::load::load(&other).unwrap().distribution;
+    o.luminaire_mut().name = "some other luminaire".into();
+    std::fs::write(
+        dir.join("other.json"),
+        candela::photometry::dump::to_json(&o),
+    )
+    .unwrap();
+    let run = crate::util::candela_in(
+        &dir,
+        &["plot", "other.json", "--fit", "fit.json", "-o", "o.svg"],
+    );
+    assert!(run.status.success());
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        err.contains("fit.json: warning: this fit may be of another luminaire than other.json")
+            && err.contains("some other luminaire"),
+        "{err}"
+    );
+    assert!(
+        !err.contains("grid"),
+        "same grid, only the name differs: {err}"
+    );
+    let iso = isotropic(100.0);
+    std::fs::write(
+        dir.join("iso.json"),
+        candela::photometry::dump::to_json(&iso),
+    )
+    .unwrap();
+    let run = crate::util::candela_in(
+        &dir,
+        &["plot", "iso.json", "--fit", "fit.json", "-o", "i.svg"],
+    );
+    assert!(run.status.success());
+    assert!(
+        String::from_utf8_lossy(&run.stderr).contains("grid 1x37"),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
     // A fit.json that is not one: a located error, exit 1.
     std::fs::write(dir.join("bad.json"), "{\n  \"candela_artifact\": 3\n}\n").unwrap();
     let run = crate::util::candela_in(&dir, &["plot", inp, "--fit", "bad.json", "-o", "x.svg"]);

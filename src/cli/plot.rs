@@ -76,6 +76,39 @@ fn read_fit(path: &Path) -> Result<FittedDistribution, CliError> {
     })
 }
 
+/// Why `fit` looks like another luminaire's: a different name or angle grid than the
+/// plotted `dist` (fit.json records both from its source). `None` when they agree.
+fn fit_mismatch(
+    dist: &crate::photometry::Distribution,
+    fit: &FittedDistribution,
+) -> Option<String> {
+    // fit.json writes angles with fixed decimals, so compare to well below a step.
+    let same_grid = |a: &[f64], b: &[f64]| {
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-6)
+    };
+    let (a, b) = (&dist.luminaire().name, &fit.info().name);
+    let mut why = Vec::new();
+    if a.trim() != b.trim() {
+        why.push(format!(
+            "luminaire `{}`, the fit's `{}`",
+            a.trim(),
+            b.trim()
+        ));
+    }
+    if !same_grid(dist.c_deg(), fit.grid_c_deg())
+        || !same_grid(dist.gamma_deg(), fit.grid_gamma_deg())
+    {
+        why.push(format!(
+            "grid {}x{} angles (C x gamma), the fit's {}x{} or other angles",
+            dist.c_deg().len(),
+            dist.gamma_deg().len(),
+            fit.grid_c_deg().len(),
+            fit.grid_gamma_deg().len()
+        ));
+    }
+    (!why.is_empty()).then(|| why.join("; "))
+}
+
 /// Run `candela plot`.
 pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     let loaded = super::load::load(&args.input)?;
@@ -98,6 +131,15 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         Some(path) => Some(read_fit(path)?),
         None => None,
     };
+    if let (Some(fit), Some(path)) = (&fitted, &args.fit) {
+        if let Some(why) = fit_mismatch(&dist, fit) {
+            ctx.warn(&format!(
+                "{}: warning: this fit may be of another luminaire than {} ({why})",
+                path.display(),
+                args.input.display()
+            ));
+        }
+    }
     let figures = key_figures(&dist);
     let name = if info.name.trim().is_empty() {
         args.input
