@@ -131,14 +131,14 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         Some(path) => Some(read_fit(path)?),
         None => None,
     };
-    if let (Some(fit), Some(path)) = (&fitted, &args.fit) {
-        if let Some(why) = fit_mismatch(&dist, fit) {
-            ctx.warn(&format!(
-                "{}: warning: this fit may be of another luminaire than {} ({why})",
-                path.display(),
-                args.input.display()
-            ));
-        }
+    if let (Some(fit), Some(path)) = (&fitted, &args.fit)
+        && let Some(why) = fit_mismatch(&dist, fit)
+    {
+        ctx.warn(&format!(
+            "{}: warning: this fit may be of another luminaire than {} ({why})",
+            path.display(),
+            args.input.display()
+        ));
     }
     let figures = key_figures(&dist);
     let name = if info.name.trim().is_empty() {
