@@ -419,3 +419,40 @@ fn the_corpus_catalog_has_a_row_per_file_and_the_same_bytes_at_1_and_2_threads()
         );
     }
 }
+
+#[test]
+fn failures_name_the_input_as_given_so_namesakes_stay_apart() {
+    let dir = test_dir("catalog_namesakes");
+    let bad = "IESNA:LM-63-2002\n[TEST] x\nTILT=NONE\n1 1000 1 3 1\n";
+    for sub in ["a", "b"] {
+        std::fs::create_dir_all(dir.join(sub)).unwrap();
+        std::fs::write(dir.join(sub).join("broken.ies"), bad).unwrap();
+    }
+    let abs_a = dir.join("a").join("missing.ies");
+    let abs_b = dir.join("b").join("missing.ies");
+    let abs_dir = dir.join("b");
+    let (abs_a, abs_b, abs_dir) = (
+        abs_a.to_str().unwrap(),
+        abs_b.to_str().unwrap(),
+        abs_dir.to_str().unwrap(),
+    );
+    let run = candela_in(
+        &dir,
+        &["catalog", abs_a, abs_b, "./a", abs_dir, "-o", "out"],
+    );
+    assert_eq!(run.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    let index = std::fs::read_to_string(dir.join("out/index.html")).unwrap();
+    // Absolute arguments as given; relative ones relative, as given (minus `./`).
+    let b_broken = format!("{abs_dir}/broken.ies");
+    for name in [abs_a, abs_b, "a/broken.ies", b_broken.as_str()] {
+        assert!(
+            index.contains(&format!("<td>{name}</td>")),
+            "{name} in the errors table:\n{index}"
+        );
+        assert!(stderr.contains(&format!("{name}:")), "{name}: {stderr}");
+    }
+    assert_eq!(index.matches("<tr class=\"failure\">").count(), 4);
+    // The relative input is never made absolute.
+    assert!(!index.contains(&format!("{}/a/broken.ies", dir.display())));
+}

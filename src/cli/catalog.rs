@@ -66,6 +66,16 @@ fn shown(p: &Path) -> String {
     }
 }
 
+/// A path as the user gave it, for failures: `shown` when relative (already as given,
+/// minus `./`), the whole path when it was given absolute (never made absolute here).
+fn given(p: &Path, shown: &str) -> String {
+    if p.is_absolute() {
+        p.to_string_lossy().into_owned()
+    } else {
+        shown.to_string()
+    }
+}
+
 fn walk(dir: &Path, shown_dir: &str, out: &mut Vec<Input>) -> std::io::Result<()> {
     let mut entries: Vec<_> = std::fs::read_dir(dir)?.collect::<Result<_, _>>()?;
     entries.sort_by_key(|e| e.file_name());
@@ -96,6 +106,8 @@ fn collect(args: &[PathBuf]) -> (Vec<Input>, Vec<Failure>) {
     let mut failures = Vec::new();
     for a in args {
         let shown_a = shown(a);
+        // A failure names the argument as given, so two inputs of one name stay apart.
+        let given_a = given(a, &shown_a);
         if a.is_dir() {
             let base = if a.is_absolute() {
                 String::new()
@@ -104,8 +116,8 @@ fn collect(args: &[PathBuf]) -> (Vec<Input>, Vec<Failure>) {
             };
             if let Err(e) = walk(a, &base, &mut inputs) {
                 failures.push(Failure {
-                    source: shown_a.clone(),
-                    message: format!("{shown_a}: error: {e}"),
+                    source: given_a.clone(),
+                    message: format!("{given_a}: error: {e}"),
                 });
             }
         } else if a.is_file() {
@@ -115,8 +127,8 @@ fn collect(args: &[PathBuf]) -> (Vec<Input>, Vec<Failure>) {
             });
         } else {
             failures.push(Failure {
-                source: shown_a.clone(),
-                message: format!("{shown_a}: error: no such file or folder"),
+                source: given_a.clone(),
+                message: format!("{given_a}: error: no such file or folder"),
             });
         }
     }
@@ -132,10 +144,11 @@ fn collect(args: &[PathBuf]) -> (Vec<Input>, Vec<Failure>) {
 type Built = (Sheet, Vec<PathBuf>, Vec<String>);
 
 fn build_one(input: &Input, page: &str) -> Result<Built, Failure> {
+    let given_path = given(&input.path, &input.shown);
     let fail = |message: String| Failure {
-        source: input.shown.clone(),
-        // The loader names the path it was given; show the relative name instead.
-        message: message.replace(&*input.path.to_string_lossy(), &input.shown),
+        source: given_path.clone(),
+        // The loader names the path it was given; show it as the user gave it.
+        message: message.replace(&*input.path.to_string_lossy(), &given_path),
     };
     let loaded = super::load::load(&input.path).map_err(|e| fail(e.to_string()))?;
     let warnings = loaded
@@ -144,7 +157,7 @@ fn build_one(input: &Input, page: &str) -> Result<Built, Failure> {
         .map(|w| super::load::format_warning(Path::new(&input.shown), w))
         .collect();
     let sheet = Sheet::build(input.shown.clone(), page.to_string(), &loaded.distribution)
-        .map_err(|e| fail(format!("{}: error: {e}", input.shown)))?;
+        .map_err(|e| fail(format!("{given_path}: error: {e}")))?;
     Ok((sheet, loaded.files_read, warnings))
 }
 
