@@ -129,6 +129,15 @@ fn catalog_builds_pages_index_csv_and_an_errors_section() {
     assert_eq!(index.matches("<tr class=\"luminaire\">").count(), 3);
     assert_eq!(index.matches("<tr class=\"failure\">").count(), 1);
     assert!(index.contains("<td>in/broken.json</td>"));
+    // Compact rows: the file name on one ellipsised line with the whole path as tooltip,
+    // thumbnails at a fixed small width.
+    assert!(
+        index.contains(
+            "<td class=\"file\" title=\"in/sub/downlight.ies\"><div>in/sub/downlight.ies</div></td>"
+        ) || index.contains("title=\"in/sub/downlight"),
+        "{index}"
+    );
+    assert!(index.contains(".catalog svg{display:block;width:84px"));
     // Sorted by the shown name: in/downlight, in/sub/downlight, in/wallwasher.
     let links: Vec<String> = hrefs(&index)
         .into_iter()

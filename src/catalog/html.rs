@@ -20,7 +20,7 @@ td.num{text-align:right;white-space:nowrap}td.name{min-width:10em;max-width:20em
 td.file{font-size:.8em;color:#555;min-width:14em;overflow-wrap:anywhere}\
 .diagrams{display:flex;flex-wrap:wrap;gap:1em}figure{margin:0}\
 figcaption{font-size:.85em;color:#555}svg{max-width:100%;height:auto}\
-pre,.kw td{white-space:pre-wrap;margin:0}.errors td{color:#a00}";
+pre,.kw td{white-space:pre-wrap;margin:0}.errors td{color:#a00}.catalog{font-size:.85em}.catalog td{padding:.1em .4em}.catalog th{padding:.3em .4em}.catalog svg{display:block;width:84px;max-width:none;height:auto}.catalog td.name{min-width:8em;max-width:15em}.catalog td:nth-child(3){max-width:9em}.catalog td.file{min-width:0;font-size:.85em}.catalog td.file div{max-width:9em;white-space:nowrap;overflow:hidden;text-overflow:ellipsis}";
 
 fn head(out: &mut String, title: &str) {
     let _ = write!(
@@ -219,7 +219,12 @@ pub fn index_html(sheets: &[Sheet], failures: &[Failure]) -> String {
         for c in cells {
             let _ = write!(out, "<td class=\"num\">{}</td>", escape(&c));
         }
-        let _ = writeln!(out, "<td class=\"file\">{}</td></tr>", escape(&s.source));
+        // One line (ellipsised by the style), the whole path as the tooltip.
+        let _ = writeln!(
+            out,
+            "<td class=\"file\" title=\"{0}\"><div>{0}</div></td></tr>",
+            escape(&s.source)
+        );
     }
     out.push_str("</tbody>\n</table>\n");
     if !failures.is_empty() {
