@@ -701,3 +701,69 @@ fn profile_pair_costs() {
         t.elapsed()
     );
 }
+
+/// A stiff furnished room (ρ = 0.95 everywhere, a block casting shadows): progressive
+/// refinement with overshooting must reach `error:1%` within a bounded number of shots
+/// and agree with conjugate gradient within 1%. Before the fix a patch holding negative
+/// unshot flux overshot again on every pick, sent out nothing net, and was picked forever
+/// (the demo room at ρ = 0.95 stalled with the unshot flux frozen).
+#[test]
+fn progressive_does_not_stall_in_a_stiff_furnished_room() {
+    let rho = 0.95;
+    let mut m = box_room(DVec3::new(3.0, 3.5, 2.5), 3.0, rho);
+    add_block(
+        &mut m,
+        DVec3::new(1.0, 1.2, 0.7),
+        DVec3::new(2.2, 2.0, 0.75),
+        3.0,
+        rho,
+        "table",
+    );
+    add_block(
+        &mut m,
+        DVec3::new(0.4, 0.4, 0.0),
+        DVec3::new(0.8, 0.8, 0.45),
+        3.0,
+        rho,
+        "chair",
+    );
+    let l = [lum(isotropic(300.0), DVec3::new(1.5, 1.7, 2.4))];
+    let n = m.patches.len() as u64;
+    let budget = 400 * n;
+    let solve_with = |solver, stop: &str| {
+        let opts = SolveOptions {
+            solver,
+            stop: StopRule::parse(stop).unwrap(),
+            ..Default::default()
+        };
+        run(&m, &l, &opts)
+    };
+    let (g, pr) = solve_with(
+        Solver::Progressive,
+        &format!("error:1%,iterations:{budget}"),
+    );
+    let (_, cg) = solve_with(Solver::ConjugateGradient, "error:0.01%");
+    println!(
+        "{n} patches: progressive {} shots ({:.1} sweeps), cg {} iterations",
+        pr.work.iterations,
+        pr.work.iterations as f64 / n as f64,
+        cg.work.iterations
+    );
+    assert_eq!(pr.stop_reason, StopReason::Converged);
+    assert!(pr.work.iterations < budget);
+    assert!(pr.log.last().unwrap().error_estimate <= 0.01);
+    let total = |r: &Radiosity| -> f64 {
+        (0..g.len())
+            .map(|i| r.exitance[i][0] * g.areas_m2[i])
+            .sum::<f64>()
+    };
+    // Shooting leaves the unshot flux (times ρ/(1−ρ)) still to come; the ambient term
+    // stands in for it, as the display does.
+    let amb: f64 = pr.ambient[0] * g.areas_m2.iter().sum::<f64>();
+    let e = rel(total(&pr) + amb * rho, total(&cg));
+    let e_plain = rel(total(&pr), total(&cg));
+    println!("total exitance vs cg: {e_plain:.4} plain, {e:.4} with ambient");
+    assert!(e_plain < 0.01, "{e_plain}");
+    assert!(pr.balance.closure() < 1e-9, "{:e}", pr.balance.closure());
+    assert!(pr.exitance.iter().flatten().all(|v| v.is_finite()));
+}

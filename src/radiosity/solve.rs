@@ -365,11 +365,22 @@ fn progressive(ctx: &Ctx, opts: &SolveOptions, mut gate: Option<&mut dyn Checkpo
                 }
             }
             // Southwell over-relaxation: B = x + r, so i's own exitance does not change;
-            // the extra goes out now and comes back as negative unshot flux.
+            // the extra goes out now and comes back as negative unshot flux. Only a
+            // channel with positive unshot flux overshoots, and by at most that flux:
+            // a patch holding negative unshot flux that overshot again would send out
+            // -U + o and keep -o, which with unchanged neighbours is the same -U, so the
+            // same patch would be picked forever with nothing changing (the stall seen
+            // at ρ = 0.95). Capped, a shot never leaves the shooter more |unshot| than
+            // it had, and a negative shooter is emptied, so that cycle cannot form.
             for c in 0..3 {
-                let o = ctx.rho[i][c] * over[c];
-                shoot[c] += o * ai;
-                unshot[i][c] = -o * ai;
+                let u = unshot[i][c];
+                let o = if u > 0.0 {
+                    (ctx.rho[i][c] * over[c] * ai).min(u)
+                } else {
+                    0.0
+                };
+                shoot[c] += o;
+                unshot[i][c] = -o;
             }
         } else {
             unshot[i] = [0.0; 3];
