@@ -128,3 +128,57 @@ fn bad_stop_rule_names_its_column() {
     let out = candela_in(&d, &["solve", &s, "--grid", "nope"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// `solve --from DIR` reuses the dumped mesh and direct stage: the same grid and
+/// radiosity.csv bytes as the fresh solve, no direct rays, no direct-stage timing; a dump
+/// from another mesh (another patch size) is refused with exit 1.
+#[test]
+fn from_dump_reuses_mesh_and_direct_stage() {
+    let d = test_dir("solve-from-dump");
+    let room = "[room]\nsize = [4.0, 5.0, 3.0]\nreflectance = { floor = 0.2, walls = 0.5, ceiling = 0.7 }\n[[object]]\nbuiltin = \"table\"\nposition = [2.0, 2.5, 0.0]\n[[grid]]\nname = \"workplane\"\nheight = 0.8\ncount = [8, 10]\n";
+    let s = scene(&d, &format!("{room}[mesh]\npatch_size = 0.5\n"));
+    let fresh = json(
+        &d,
+        &["solve", &s, "-o", "fresh.csv", "--dump", "a", "--json"],
+    );
+    let again = json(
+        &d,
+        &[
+            "solve",
+            &s,
+            "--from",
+            "a",
+            "-o",
+            "again.csv",
+            "--dump",
+            "b",
+            "--json",
+        ],
+    );
+    assert!(fresh["work"]["direct_rays"].as_u64().unwrap() > 0);
+    assert_eq!(again["work"]["direct_rays"], 0);
+    assert!(fresh["stage_seconds"].to_string().contains("\"direct\""));
+    let text = again["stage_seconds"].to_string();
+    assert!(!text.contains("\"direct\""), "{text}");
+    assert_eq!(fresh["grids"], again["grids"]);
+    let read = |p: &str| std::fs::read(d.join(p)).unwrap();
+    assert_eq!(read("fresh.csv"), read("again.csv"));
+    for f in ["radiosity.csv", "direct.csv", "mesh.json"] {
+        assert_eq!(read(&format!("a/{f}")), read(&format!("b/{f}")), "{f}");
+    }
+    // Another patch size meshes differently: refused, exit 1, naming the counts.
+    std::fs::write(
+        d.join("other.toml"),
+        std::fs::read_to_string(d.join(&s))
+            .unwrap()
+            .replace("patch_size = 0.5", "patch_size = 0.3"),
+    )
+    .unwrap();
+    let out = candela_in(&d, &["solve", "other.toml", "--from", "a"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("mesh.json") && err.contains("patches"),
+        "{err}"
+    );
+}

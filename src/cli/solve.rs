@@ -1,5 +1,5 @@
 //! `candela solve SCENE.toml [--grid NAME -o grid.csv] [--stop RULE] [--solver NAME]
-//! [--dump DIR] [--threads N] [--json] [--depfile F]`: direct and interreflected light in a
+//! [--dump DIR] [--from DIR] [--threads N] [--json] [--depfile F]`: direct and interreflected light in a
 //! scene, and the illuminance on its calculation grids.
 //!
 //! Prints, per grid, the average, minimum, maximum and uniformity (Emin/Eavg); the energy
@@ -12,10 +12,13 @@
 //!
 //! `-o grid.csv` (columns `x,y,z,lux`) writes the grid named by `--grid`, or the only grid.
 //! `--dump DIR` writes mesh.obj, mesh.json, direct.csv, radiosity.csv, convergence.csv.
+//! `--from DIR` reads mesh.json and direct.csv back (from `solve --dump` or `render
+//! --dump`) and skips the direct stage; the scene is meshed again (cheap) only to check
+//! that the dump belongs to it (same patch count, areas and reflectances), else exit 1.
 //! The stop rule comes from `--stop`, else the scene's `[solve] stop`, else
 //! [`crate::radiosity::stop::DEFAULT_RULE`]; `histogram:` holds vacuously here (no image).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::time::Instant;
@@ -51,6 +54,10 @@ pub struct Args {
     /// Write the stage dumps into this folder.
     #[arg(long)]
     pub dump: Option<PathBuf>,
+    /// Reuse the mesh and direct stage dumped into this folder (mesh.json, direct.csv of a
+    /// previous `solve --dump` or `render --dump`) instead of meshing and lighting again.
+    #[arg(long)]
+    pub from: Option<PathBuf>,
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
@@ -178,27 +185,54 @@ fn run_inner(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     }
     times.push(("load".into(), t.elapsed().as_secs_f64()));
 
-    let t = Instant::now();
-    let coarse = crate::mesh::build(&scene).map_err(|e| CliError::in_file(&args.scene, e))?;
     let mut extra: Vec<DVec3> = luminaires.iter().map(|l| l.position).collect();
     for g in &scene.grids {
         extra.extend(g.points());
     }
-    let mesh: Mesh = {
+    let (mesh, geom, d) = if let Some(dir) = &args.from {
+        let t = Instant::now();
+        // Meshing is cheap next to the direct stage; redoing it is how the dump is checked
+        // against the scene (patch count, areas, reflectances).
+        let coarse = crate::mesh::build(&scene).map_err(|e| CliError::in_file(&args.scene, e))?;
         let g0 = Geometry::new(&coarse, &extra);
         let rule = crate::mesh::RefineRule::from_settings(&scene.mesh);
-        crate::mesh::refine_oriented(
+        let fresh = crate::mesh::refine_oriented(
             &coarse,
             &|p, n| crate::radiosity::direct::illuminance_at(&g0, &luminaires, p, n, &[]).0,
             &rule,
-        )
+        );
+        let (mesh, lux, read) = read_mesh_and_direct(dir, &fresh)?;
+        files.extend(read);
+        let geom = Geometry::new(&mesh, &extra);
+        let incident_lm = lux.iter().zip(&geom.areas_m2).map(|(e, a)| e * a).sum();
+        let d = crate::radiosity::Direct {
+            lux,
+            emitted_lm: luminaires.iter().map(|l| l.flux_lm()).sum(),
+            incident_lm,
+            rays: 0,
+            samples: 0,
+        };
+        times.push(("read dump".into(), t.elapsed().as_secs_f64()));
+        (mesh, geom, d)
+    } else {
+        let t = Instant::now();
+        let coarse = crate::mesh::build(&scene).map_err(|e| CliError::in_file(&args.scene, e))?;
+        let mesh: Mesh = {
+            let g0 = Geometry::new(&coarse, &extra);
+            let rule = crate::mesh::RefineRule::from_settings(&scene.mesh);
+            crate::mesh::refine_oriented(
+                &coarse,
+                &|p, n| crate::radiosity::direct::illuminance_at(&g0, &luminaires, p, n, &[]).0,
+                &rule,
+            )
+        };
+        let geom = Geometry::new(&mesh, &extra);
+        times.push(("mesh".into(), t.elapsed().as_secs_f64()));
+        let t = Instant::now();
+        let d = direct(&geom, &luminaires);
+        times.push(("direct".into(), t.elapsed().as_secs_f64()));
+        (mesh, geom, d)
     };
-    let geom = Geometry::new(&mesh, &extra);
-    times.push(("mesh".into(), t.elapsed().as_secs_f64()));
-
-    let t = Instant::now();
-    let d = direct(&geom, &luminaires);
-    times.push(("direct".into(), t.elapsed().as_secs_f64()));
 
     let t = Instant::now();
     let rho: Vec<[f64; 3]> = mesh.patches.iter().map(|p| p.reflectance).collect();
@@ -384,4 +418,110 @@ fn print_text(r: &Report) {
             fixed(g.uniformity, 3)
         );
     }
+}
+
+/// Read a dump's mesh.json and direct.csv (either the `solve` columns
+/// `patch,object,lux,...` or the `render` columns `patch,object,direct_lux`) for `--from`,
+/// checking that the mesh belongs to the scene: the patch count, objects, per-object areas
+/// and per-patch reflectances of the scene's own mesh, and one direct.csv row per patch.
+fn read_mesh_and_direct(
+    dir: &Path,
+    scene_mesh: &Mesh,
+) -> Result<(Mesh, Vec<f64>, Vec<PathBuf>), CliError> {
+    let mesh_path = dir.join("mesh.json");
+    let text = std::fs::read_to_string(&mesh_path).map_err(|e| CliError::io(&mesh_path, &e))?;
+    let mesh = crate::mesh::dump::from_json(&text)
+        .map_err(|e| CliError::in_file(&mesh_path, e.message))?;
+    let area_by_object = |m: &Mesh| -> Vec<f64> {
+        let mut a = vec![0.0; m.objects.len()];
+        for p in &m.patches {
+            if let Some(v) = a.get_mut(p.object as usize) {
+                *v += p.area_m2;
+            }
+        }
+        a
+    };
+    if mesh.patches.len() != scene_mesh.patches.len() {
+        return Err(CliError::in_file(
+            &mesh_path,
+            format!(
+                "the dumped mesh has {} patches, but the scene meshes to {}: dump it again from this scene",
+                mesh.patches.len(),
+                scene_mesh.patches.len()
+            ),
+        ));
+    }
+    let (want, got) = (area_by_object(scene_mesh), area_by_object(&mesh));
+    let same_area = want
+        .iter()
+        .zip(&got)
+        .all(|(w, g)| (w - g).abs() <= 1e-6 * w.abs().max(1e-12));
+    let same_rho = mesh
+        .patches
+        .iter()
+        .zip(&scene_mesh.patches)
+        .all(|(a, b)| a.reflectance == b.reflectance);
+    if mesh.objects != scene_mesh.objects || !same_area || !same_rho {
+        return Err(CliError::in_file(
+            &mesh_path,
+            format!(
+                "the dumped mesh does not match the scene (objects {:?} vs the scene's {:?}, or their areas or reflectances differ): dump it again from this scene",
+                mesh.objects, scene_mesh.objects
+            ),
+        ));
+    }
+    let direct_path = dir.join("direct.csv");
+    let text = std::fs::read_to_string(&direct_path).map_err(|e| CliError::io(&direct_path, &e))?;
+    let mut lines = text.lines();
+    let header = lines.next().unwrap_or("");
+    if !(header.starts_with("patch,object,lux") || header == "patch,object,direct_lux") {
+        return Err(CliError::in_file(
+            &direct_path,
+            format!(
+                "1:1: unexpected header `{header}` (expected `patch,object,lux,...` or `patch,object,direct_lux`)"
+            ),
+        ));
+    }
+    let mut lux = Vec::with_capacity(mesh.patches.len());
+    for (k, line) in lines.enumerate() {
+        let lineno = k + 2;
+        let cols: Vec<&str> = line.split(',').collect();
+        let bad = |col: usize, msg: String| {
+            CliError::in_file(&direct_path, format!("{lineno}:{col}: {msg}"))
+        };
+        if cols.len() < 3 {
+            return Err(bad(
+                1,
+                format!("expected at least 3 columns, found {}", cols.len()),
+            ));
+        }
+        if cols[0].parse::<usize>() != Ok(k) {
+            return Err(bad(
+                1,
+                format!("patch `{}` out of order (expected {k})", cols[0]),
+            ));
+        }
+        let col = cols[0].len() + cols[1].len() + 3;
+        let v: f64 = cols[2]
+            .parse()
+            .map_err(|_| bad(col, format!("`{}` is not a number", cols[2])))?;
+        if !v.is_finite() || v < 0.0 {
+            return Err(bad(
+                col,
+                format!("illuminance `{}` must be finite and >= 0", cols[2]),
+            ));
+        }
+        lux.push(v);
+    }
+    if lux.len() != mesh.patches.len() {
+        return Err(CliError::in_file(
+            &direct_path,
+            format!(
+                "{} patches, but the dumped mesh has {}: the dump is incomplete or from another mesh",
+                lux.len(),
+                mesh.patches.len()
+            ),
+        ));
+    }
+    Ok((mesh, lux, vec![mesh_path, direct_path]))
 }
