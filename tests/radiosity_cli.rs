@@ -182,3 +182,33 @@ fn from_dump_reuses_mesh_and_direct_stage() {
         "{err}"
     );
 }
+
+/// `solve --depfile` lists the photometric file and its TILT file next to the scene.
+#[test]
+fn depfile_lists_luminaire_and_tilt_files() {
+    let d = test_dir("solve-depfile-tilt");
+    let ies = fixture("ies/tilt-file.ies");
+    let tlt = fixture("ies/tilt-file.tlt");
+    std::fs::write(
+        d.join("scene.toml"),
+        format!(
+            "[room]\nsize = [4.0, 5.0, 3.0]\nreflectance = 0.5\n[mesh]\npatch_size = 0.5\n[[luminaire]]\nfile = \"{}\"\nposition = [2.0, 2.5, 2.9]\n",
+            ies.display()
+        ),
+    )
+    .unwrap();
+    let out = candela_in(&d, &["solve", "scene.toml", "--depfile", "out.d", "-q"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let dep = std::fs::read_to_string(d.join("out.d")).unwrap();
+    for f in [
+        "scene.toml".to_string(),
+        ies.display().to_string(),
+        tlt.display().to_string(),
+    ] {
+        assert!(dep.contains(&f), "{f} missing from\n{dep}");
+    }
+}
