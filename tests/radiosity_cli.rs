@@ -212,3 +212,44 @@ fn depfile_lists_luminaire_and_tilt_files() {
         assert!(dep.contains(&f), "{f} missing from\n{dep}");
     }
 }
+
+/// The stall seen on the demo room at ρ = 0.95: progressive refinement froze (the same
+/// patch picked forever, the unshot flux constant) and never reached `error:1%`. Now it
+/// converges within a bounded shot count and agrees with conjugate gradient within 1%.
+#[test]
+fn progressive_reaches_one_percent_in_the_stiff_furnished_room() {
+    let d = test_dir("solve-stiff-progressive");
+    let s = scene(
+        &d,
+        "[room]\nsize = [4.0, 5.0, 3.0]\nreflectance = 0.95\n[[object]]\nbuiltin = \"table\"\nposition = [2.0, 2.5, 0.0]\nreflectance = 0.95\n[[object]]\nbuiltin = \"chair\"\nposition = [2.0, 3.3, 0.0]\nreflectance = 0.95\n[[grid]]\nname = \"workplane\"\nheight = 0.75\ncount = [4, 5]\n[mesh]\npatch_size = 0.3\n",
+    );
+    let pr = json(
+        &d,
+        &[
+            "solve",
+            &s,
+            "--solver",
+            "progressive",
+            "--stop",
+            "error:1%,iterations:200000",
+            "--json",
+        ],
+    );
+    let cg = json(
+        &d,
+        &[
+            "solve",
+            &s,
+            "--solver",
+            "cg",
+            "--stop",
+            "error:0.1%",
+            "--json",
+        ],
+    );
+    assert_eq!(pr["stop_reason"], "converged", "{pr}");
+    assert!(pr["iterations"].as_u64().unwrap() < 200000);
+    let avg = |v: &serde_json::Value| v["grids"][0]["average_lux"].as_f64().unwrap();
+    let e = (avg(&pr) - avg(&cg)).abs() / avg(&cg);
+    assert!(e < 0.01, "{} vs {}: {e}", avg(&pr), avg(&cg));
+}
