@@ -128,3 +128,128 @@ fn bad_stop_rule_names_its_column() {
     let out = candela_in(&d, &["solve", &s, "--grid", "nope"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// `solve --from DIR` reuses the dumped mesh and direct stage: the same grid and
+/// radiosity.csv bytes as the fresh solve, no direct rays, no direct-stage timing; a dump
+/// from another mesh (another patch size) is refused with exit 1.
+#[test]
+fn from_dump_reuses_mesh_and_direct_stage() {
+    let d = test_dir("solve-from-dump");
+    let room = "[room]\nsize = [4.0, 5.0, 3.0]\nreflectance = { floor = 0.2, walls = 0.5, ceiling = 0.7 }\n[[object]]\nbuiltin = \"table\"\nposition = [2.0, 2.5, 0.0]\n[[grid]]\nname = \"workplane\"\nheight = 0.8\ncount = [8, 10]\n";
+    let s = scene(&d, &format!("{room}[mesh]\npatch_size = 0.5\n"));
+    let fresh = json(
+        &d,
+        &["solve", &s, "-o", "fresh.csv", "--dump", "a", "--json"],
+    );
+    let again = json(
+        &d,
+        &[
+            "solve",
+            &s,
+            "--from",
+            "a",
+            "-o",
+            "again.csv",
+            "--dump",
+            "b",
+            "--json",
+        ],
+    );
+    assert!(fresh["work"]["direct_rays"].as_u64().unwrap() > 0);
+    assert_eq!(again["work"]["direct_rays"], 0);
+    assert!(fresh["stage_seconds"].to_string().contains("\"direct\""));
+    let text = again["stage_seconds"].to_string();
+    assert!(!text.contains("\"direct\""), "{text}");
+    assert_eq!(fresh["grids"], again["grids"]);
+    let read = |p: &str| std::fs::read(d.join(p)).unwrap();
+    assert_eq!(read("fresh.csv"), read("again.csv"));
+    for f in ["radiosity.csv", "direct.csv", "mesh.json"] {
+        assert_eq!(read(&format!("a/{f}")), read(&format!("b/{f}")), "{f}");
+    }
+    // Another patch size meshes differently: refused, exit 1, naming the counts.
+    std::fs::write(
+        d.join("other.toml"),
+        std::fs::read_to_string(d.join(&s))
+            .unwrap()
+            .replace("patch_size = 0.5", "patch_size = 0.3"),
+    )
+    .unwrap();
+    let out = candela_in(&d, &["solve", "other.toml", "--from", "a"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("mesh.json") && err.contains("patches"),
+        "{err}"
+    );
+}
+
+/// `solve --depfile` lists the photometric file and its TILT file next to the scene.
+#[test]
+fn depfile_lists_luminaire_and_tilt_files() {
+    let d = test_dir("solve-depfile-tilt");
+    let ies = fixture("ies/tilt-file.ies");
+    let tlt = fixture("ies/tilt-file.tlt");
+    std::fs::write(
+        d.join("scene.toml"),
+        format!(
+            "[room]\nsize = [4.0, 5.0, 3.0]\nreflectance = 0.5\n[mesh]\npatch_size = 0.5\n[[luminaire]]\nfile = \"{}\"\nposition = [2.0, 2.5, 2.9]\n",
+            ies.display()
+        ),
+    )
+    .unwrap();
+    let out = candela_in(&d, &["solve", "scene.toml", "--depfile", "out.d", "-q"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let dep = std::fs::read_to_string(d.join("out.d")).unwrap();
+    for f in [
+        "scene.toml".to_string(),
+        ies.display().to_string(),
+        tlt.display().to_string(),
+    ] {
+        assert!(dep.contains(&f), "{f} missing from\n{dep}");
+    }
+}
+
+/// The stall seen on the demo room at ρ = 0.95: progressive refinement froze (the same
+/// patch picked forever, the unshot flux constant) and never reached `error:1%`. Now it
+/// converges within a bounded shot count and agrees with conjugate gradient within 1%.
+#[test]
+fn progressive_reaches_one_percent_in_the_stiff_furnished_room() {
+    let d = test_dir("solve-stiff-progressive");
+    let s = scene(
+        &d,
+        "[room]\nsize = [4.0, 5.0, 3.0]\nreflectance = 0.95\n[[object]]\nbuiltin = \"table\"\nposition = [2.0, 2.5, 0.0]\nreflectance = 0.95\n[[object]]\nbuiltin = \"chair\"\nposition = [2.0, 3.3, 0.0]\nreflectance = 0.95\n[[grid]]\nname = \"workplane\"\nheight = 0.75\ncount = [4, 5]\n[mesh]\npatch_size = 0.3\n",
+    );
+    let pr = json(
+        &d,
+        &[
+            "solve",
+            &s,
+            "--solver",
+            "progressive",
+            "--stop",
+            "error:1%,iterations:200000",
+            "--json",
+        ],
+    );
+    let cg = json(
+        &d,
+        &[
+            "solve",
+            &s,
+            "--solver",
+            "cg",
+            "--stop",
+            "error:0.1%",
+            "--json",
+        ],
+    );
+    assert_eq!(pr["stop_reason"], "converged", "{pr}");
+    assert!(pr["iterations"].as_u64().unwrap() < 200000);
+    let avg = |v: &serde_json::Value| v["grids"][0]["average_lux"].as_f64().unwrap();
+    let e = (avg(&pr) - avg(&cg)).abs() / avg(&cg);
+    assert!(e < 0.01, "{} vs {}: {e}", avg(&pr), avg(&cg));
+}
