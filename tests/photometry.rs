@@ -437,14 +437,63 @@ fn type_b_writes_back_as_type_b() {
     let (back, w) = to_ies(&d, WriteVersion::Lm63_2002);
     assert_eq!(back.photometric_type, PhotometricType::B);
     assert_eq!(back.horizontal_angles_deg, rec.horizontal_angles_deg);
-    assert!(w.iter().any(|w| w.code == "resampled"));
-    for (a, b) in back
+    assert_eq!(back.vertical_angles_deg, rec.vertical_angles_deg);
+    // The file's own numbers, not a resampling of the C grid they became.
+    assert_eq!(back.candela, rec.candela);
+    assert!(!w.iter().any(|w| w.code == "resampled"), "{w:?}");
+    // Once the intensities change (here: scaled), the kept table no longer applies and
+    // the writer samples the distribution, saying so.
+    let values: Vec<f64> = d.intensities_cd().iter().map(|v| v * 2.0).collect();
+    let scaled = Distribution::new(
+        d.c_deg().to_vec(),
+        d.gamma_deg().to_vec(),
+        values,
+        d.symmetry(),
+        d.luminaire().clone(),
+    )
+    .unwrap()
+    .with_details(d.details().clone());
+    let (back2, w2) = to_ies(&scaled, WriteVersion::Lm63_2002);
+    assert!(w2.iter().any(|w| w.code == "resampled"), "{w2:?}");
+    let peak = back2
         .candela
         .iter()
         .flatten()
-        .zip(rec.candela.iter().flatten())
-    {
-        assert!((a - b).abs() < 10.0, "{a} {b}");
+        .fold(0.0f64, |a, b| a.max(*b));
+    assert!((peak - 2000.0).abs() < 20.0, "{peak}");
+}
+
+/// Corpus and fixture type A/B files written to IES keep every value and the flux exactly.
+#[test]
+fn type_ab_files_convert_to_ies_unchanged() {
+    for name in [
+        "corpus/ies/cu-calc__flood_2.1_typeB.IES",
+        "corpus/ies/cu-calc__flood_2.2_typeB.ies",
+        "ies/type-a-from-type-b.ies",
+    ] {
+        let p = crate::util::fixture(name);
+        let text = std::fs::read(&p).unwrap();
+        let src = candela::formats::ies::parse(&text).unwrap().value;
+        let (d, _) = from_ies(&src).unwrap();
+        assert_ne!(d.details().photometric_type, PhotometricKind::C, "{name}");
+        let (back, w) = to_ies(&d, WriteVersion::Lm63_2002);
+        assert!(!w.iter().any(|w| w.code == "resampled"), "{name}: {w:?}");
+        assert_eq!(back.photometric_type, src.photometric_type, "{name}");
+        assert_eq!(
+            back.horizontal_angles_deg, src.horizontal_angles_deg,
+            "{name}"
+        );
+        assert_eq!(back.vertical_angles_deg, src.vertical_angles_deg, "{name}");
+        assert_eq!(back.candela, src.candela, "{name}");
+        // through the written bytes and the reader again
+        let bytes = candela::formats::ies::write(&back, WriteVersion::Lm63_2002);
+        let again = candela::formats::ies::parse(bytes.as_bytes())
+            .unwrap()
+            .value;
+        assert_eq!(again.candela, src.candela, "{name}");
+        let (d2, _) = from_ies(&again).unwrap();
+        let (f1, f2) = (luminous_flux_lm(&d), luminous_flux_lm(&d2));
+        assert!(rel(f2, f1) < 1e-9, "{name}: {f1} lm -> {f2} lm");
     }
 }
 

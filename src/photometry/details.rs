@@ -21,13 +21,32 @@ pub enum PhotometricKind {
     A,
 }
 
-/// The angle grid of a type A or B file, kept so that a writer can sample it again.
+impl PhotometricKind {
+    /// "A", "B" or "C", as LM-63 names the types in user-facing text.
+    pub fn letter(self) -> &'static str {
+        match self {
+            PhotometricKind::C => "C",
+            PhotometricKind::B => "B",
+            PhotometricKind::A => "A",
+        }
+    }
+}
+
+/// The table of a type A or B file, kept so that a writer can put it back unchanged.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OriginalGrid {
     /// Horizontal (lateral) angles as written, degrees.
     pub horizontal_deg: Vec<f64>,
     /// Vertical angles as written, degrees.
     pub vertical_deg: Vec<f64>,
+    /// The candela values as written (`values[ih][iv]`, file units), so that an A/B file
+    /// written back as A/B keeps its numbers exactly instead of sampling the C grid they
+    /// were resampled to (interpolating twice). Empty in dumps made before it was kept.
+    #[serde(default)]
+    pub values: Vec<Vec<f64>>,
+    /// cd per file unit (multiplier x ballast factor, x ballast-lamp factor for 1986/1991).
+    #[serde(default)]
+    pub cd_per_value: f64,
 }
 
 /// TILT data (LM-63 TILT=INCLUDE or TILT=<file>): the factor by which every intensity is

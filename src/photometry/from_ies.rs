@@ -204,6 +204,8 @@ pub fn from_ies(f: &IesFile) -> Result<(Distribution, Vec<Warning>), PhotometryE
             details.original_grid = Some(super::details::OriginalGrid {
                 horizontal_deg: f.horizontal_angles_deg.clone(),
                 vertical_deg: f.vertical_angles_deg.clone(),
+                values: f.candela.clone(),
+                cd_per_value: factor,
             });
             let grid = types_ab::AbGrid::new(
                 kind,
@@ -216,8 +218,8 @@ pub fn from_ies(f: &IesFile) -> Result<(Distribution, Vec<Warning>), PhotometryE
             warnings.push(Warning::file(
                 "resampled",
                 format!(
-                    "type {:?} photometry resampled onto a type C grid ({})",
-                    kind,
+                    "type {} photometry resampled onto a type C grid ({})",
+                    kind.letter(),
                     grid.describe_output()
                 ),
             ));

@@ -9,7 +9,9 @@
 //!
 //! Symmetry becomes the horizontal range (rotational: one angle 0; quadrant 0-90; C0-C180
 //! 0-180; C90-C270 90-270; none 0-360, adding the 360 row when the source stopped short).
-//! Types A and B are written back in their type on their original grid, by sampling.
+//! Types A and B are written back in their type on their original grid: the file's own
+//! values, unchanged, while the distribution is still the resampling of them; otherwise
+//! by sampling the distribution there.
 
 use candela_formats::Warning;
 use candela_formats::ies::{
@@ -18,7 +20,7 @@ use candela_formats::ies::{
 
 use super::details::PhotometricKind;
 use super::shape::{FOOT_M, ies_signed_2002};
-use super::types_ab::sample_ab;
+use super::types_ab::{original_table, sample_ab};
 use super::{Distribution, IntensityModel, Symmetry};
 
 fn kw(name: &str, value: &str) -> Keyword {
@@ -186,20 +188,39 @@ pub fn to_ies(d: &Distribution, version: WriteVersion) -> (IesFile, Vec<Warning>
             format!("IES has no place for the EULUMDAT {}", lost.join(", ")),
         ));
     }
+    // The file's own A/B numbers when the distribution is still their resampling: they
+    // are written as they were, with the source's multiplier (`raw`); otherwise the
+    // distribution is sampled on the A/B grid (cd, scaled below).
+    let mut raw = false;
     let (ptype, h_angles, v_angles, rows) = match (det.photometric_type, &det.original_grid) {
         (k @ (PhotometricKind::A | PhotometricKind::B), Some(g)) => {
-            warnings.push(Warning::file(
-                "resampled",
-                format!(
-                    "type {k:?} written back on its original grid by sampling the type C grid \
-                     it was resampled to (interpolated twice)"
-                ),
-            ));
-            let rows = sample_ab(d, k, &g.horizontal_deg, &g.vertical_deg);
             let t = if k == PhotometricKind::A {
                 PhotometricType::A
             } else {
                 PhotometricType::B
+            };
+            let kept = original_table(d).filter(|(_, per)| {
+                let written = mult * bf;
+                (per - written).abs() <= 1e-12 * written
+            });
+            let rows = match kept {
+                Some((values, _)) => {
+                    raw = true;
+                    values.to_vec()
+                }
+                None => {
+                    warnings.push(Warning::file(
+                        "resampled",
+                        format!(
+                            "type {} written back on its original grid by sampling the type C \
+                             grid (interpolated twice): the distribution is no longer the one \
+                             read from the type {} file",
+                            k.letter(),
+                            k.letter()
+                        ),
+                    ));
+                    sample_ab(d, k, &g.horizontal_deg, &g.vertical_deg)
+                }
             };
             (t, g.horizontal_deg.clone(), g.vertical_deg.clone(), rows)
         }
@@ -234,10 +255,13 @@ pub fn to_ies(d: &Distribution, version: WriteVersion) -> (IesFile, Vec<Warning>
             (PhotometricType::C, cs, g, rows)
         }
     };
-    let candela = rows
-        .into_iter()
-        .map(|r| r.into_iter().map(|v| v * scale).collect())
-        .collect();
+    let candela = if raw {
+        rows
+    } else {
+        rows.into_iter()
+            .map(|r| r.into_iter().map(|v| v * scale).collect())
+            .collect()
+    };
     let blf = match (version, &det.ies) {
         (WriteVersion::Lm63_2019, Some(i)) if info.source.version == "LM-63-2019" => {
             i.ballast_lamp_factor

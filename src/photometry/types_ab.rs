@@ -195,17 +195,52 @@ impl AbGrid {
     /// Sample the table at every node of the C grid.
     pub fn to_distribution(&self, info: LuminaireInfo) -> Result<Distribution, DistributionError> {
         let (cs, gs) = self.output_grid();
+        let values = self.sample_c(&cs, &gs);
+        Distribution::new(cs, gs, values, self.symmetry(), info)
+    }
+
+    /// The table at every (C, gamma) node, C-major, cd.
+    fn sample_c(&self, cs: &[f64], gs: &[f64]) -> Vec<f64> {
         let mut values = Vec::with_capacity(cs.len() * gs.len());
-        for &c in &cs {
+        for &c in cs {
             let (sc, cc) = c.to_radians().sin_cos();
-            for &g in &gs {
+            for &g in gs {
                 let (sg, cg) = g.to_radians().sin_cos();
                 let (h, v) = ab_of_direction(self.kind, sg * cc, sg * sc, -cg);
                 values.push(self.intensity_hv(h, v));
             }
         }
-        Distribution::new(cs, gs, values, self.symmetry(), info)
+        values
     }
+}
+
+/// The type A/B table a distribution was resampled from, as the file wrote it
+/// (`rows[ih][iv]` in file units, and cd per unit), but only while the distribution is
+/// still exactly that resampling: resampling the kept table again must give the stored C
+/// grid, symmetry and intensities bit for bit. Anything that changed the intensities while
+/// keeping the source details (a fit sampled back, a scaled copy) gets `None`, and a writer
+/// samples the distribution instead.
+pub fn original_table(d: &Distribution) -> Option<(&[Vec<f64>], f64)> {
+    let det = d.details();
+    let kind = det.photometric_type;
+    let g = det.original_grid.as_ref()?;
+    if kind == PhotometricKind::C || g.values.is_empty() {
+        return None;
+    }
+    let grid = AbGrid::new(
+        kind,
+        &g.horizontal_deg,
+        &g.vertical_deg,
+        &g.values,
+        g.cd_per_value,
+    )
+    .ok()?;
+    let (cs, gs) = grid.output_grid();
+    let same = grid.symmetry() == d.symmetry()
+        && cs == d.c_deg()
+        && gs == d.gamma_deg()
+        && grid.sample_c(&cs, &gs) == d.intensities_cd();
+    same.then_some((g.values.as_slice(), g.cd_per_value))
 }
 
 /// Sample a distribution on a type A or B grid (for writing back in the original type):
