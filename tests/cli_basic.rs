@@ -215,7 +215,19 @@ fn tilt_file_is_read_next_to_the_ies_file_and_a_missing_one_is_an_error() {
     assert_eq!(o.status.code(), Some(1));
     assert_eq!(
         stderr(&o),
-        "sub/a.ies: error: TILT file 'lamp.tlt' not found (named on line 6)\n"
+        "sub/a.ies:6:6: error: TILT file 'lamp.tlt' not found\n"
+    );
+    // the fixture, copied without its TILT file: the place of the name on line 7
+    std::fs::copy(
+        crate::util::fixture("ies/tilt-file.ies"),
+        dir.join("tilt-file.ies"),
+    )
+    .unwrap();
+    let o = candela_in(&dir, &["info", "tilt-file.ies"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        stderr(&o),
+        "tilt-file.ies:7:6: error: TILT file 'tilt-file.tlt' not found\n"
     );
     assert!(!dir.join("a.json").exists());
     std::fs::write(

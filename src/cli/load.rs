@@ -231,22 +231,31 @@ fn load_tilt(
     };
     let tilt_path = base.join(name);
     let bytes = std::fs::read(&tilt_path).map_err(|e| {
+        // Where the name stands: the TILT= line, and the column of the name after `=`.
         let decoded = text::decode(ies_bytes);
-        let line = text::lines(&decoded.text)
+        let place = text::lines(&decoded.text)
             .iter()
-            .position(|(_, l)| l.trim_start().to_ascii_uppercase().starts_with("TILT="))
-            .map(|i| i + 1)
-            .unwrap_or(0);
-        if e.kind() == std::io::ErrorKind::NotFound {
-            CliError::in_file(
-                display,
-                format!("TILT file '{name}' not found (named on line {line})"),
-            )
+            .enumerate()
+            .find_map(|(i, (_, l))| {
+                let rest = l.trim_start();
+                let after = rest.get(5..)?;
+                if !rest[..5].eq_ignore_ascii_case("TILT=") {
+                    return None;
+                }
+                let before = l.len() - after.trim_start().len();
+                Some((i + 1, l[..before].chars().count() + 1))
+            });
+        let what = if e.kind() == std::io::ErrorKind::NotFound {
+            format!("TILT file '{name}' not found")
         } else {
-            CliError::in_file(
-                display,
-                format!("TILT file '{name}' (named on line {line}): {e}"),
-            )
+            format!("TILT file '{name}': {e}")
+        };
+        match place {
+            Some((line, column)) => CliError::failed(format!(
+                "{}:{line}:{column}: error: {what}",
+                display.display()
+            )),
+            None => CliError::in_file(display, what),
         }
     })?;
     let data = ies::parse_tilt_file(&bytes).map_err(|e| CliError::parse(&tilt_path, &e))?;
