@@ -653,7 +653,21 @@ fn log_repeats_gaps_outliers_negative_lux_and_distance_rule() {
     )
     .unwrap();
     assert_eq!(c.distribution.plane_cd(0), &[500.0, 0.0]);
-    assert!(codes(&c).contains(&"negative-lux".to_string()));
+    let w = c
+        .warnings
+        .iter()
+        .find(|w| w.code == "negative-lux")
+        .unwrap();
+    assert!(w.message.contains("used as 0"), "{}", w.message);
+    // the log reader's own warning about the same readings says the same
+    let text = "c_deg,gamma_deg,lux,distance_m\n0,0,5,10\n0,90,-0.01,10\n";
+    let p = candela::formats::gonio::parse(text.as_bytes()).unwrap();
+    let w = p
+        .warnings
+        .iter()
+        .find(|w| w.code == "negative-lux")
+        .unwrap();
+    assert!(w.message.contains("used as 0"), "{}", w.message);
 
     // Distance rule: 10 m from a 2.5 m long luminaire.
     let mut log = simple_log(&[(0.0, 0.0, 5.0), (0.0, 90.0, 1.0)]);
@@ -705,7 +719,12 @@ fn log_errors_name_the_line() {
         ..GonioOptions::default()
     };
     let e = from_gonio(&log, &forced).unwrap_err();
-    assert!(e.to_string().contains("needs planes C0 and C90"), "{e}");
+    // the user-facing name, not the Rust variant
+    assert!(
+        e.to_string()
+            .contains("symmetry quadrant needs planes C0 and C90"),
+        "{e}"
+    );
     // One reading: a one-point distribution, no NaN.
     let c = from_gonio(&simple_log(&[(0.0, 0.0, 5.0)]), &opt).unwrap();
     assert_eq!(c.flux_lm, 0.0);
@@ -742,7 +761,16 @@ fn forced_symmetry_averages_mirror_planes() {
     let v = [(0.0, 0.0, 10.0), (45.0, 0.0, 8.0), (90.0, 0.0, 6.0)];
     let c = from_gonio(&simple_log(&v), &GonioOptions::default()).unwrap();
     assert_eq!(c.distribution.symmetry(), Symmetry::Quadrant);
-    assert!(codes(&c).contains(&"symmetry-assumed".to_string()));
+    let w = c
+        .warnings
+        .iter()
+        .find(|w| w.code == "symmetry-assumed")
+        .unwrap();
+    assert!(
+        w.message.contains("symmetry quadrant is assumed"),
+        "{}",
+        w.message
+    );
 }
 
 // ---- candela fit (CLI) ----

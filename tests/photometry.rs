@@ -425,6 +425,33 @@ fn type_b_and_a_resample_to_c() {
 }
 
 #[test]
+fn symmetry_is_named_in_lowercase_in_messages() {
+    let names: Vec<&str> = [
+        Symmetry::None,
+        Symmetry::Rotational,
+        Symmetry::C0C180,
+        Symmetry::C90C270,
+        Symmetry::Quadrant,
+    ]
+    .iter()
+    .map(|s| s.name())
+    .collect();
+    assert_eq!(
+        names,
+        ["none", "rotational", "c0-c180", "c90-c270", "quadrant"]
+    );
+    let e = Distribution::new(
+        vec![0.0, 90.0],
+        vec![0.0, 90.0],
+        vec![1.0; 4],
+        Symmetry::C90C270,
+        LuminaireInfo::named("t"),
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("symmetry c90-c270"), "{e}");
+}
+
+#[test]
 fn type_b_writes_back_as_type_b() {
     let beam = |g: f64| 1000.0 * g.to_radians().cos().max(0.0);
     let rec = ab_record(

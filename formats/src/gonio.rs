@@ -352,7 +352,10 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
         warnings.push(Warning::at(
             pos,
             "negative-lux",
-            format!("{n} negative illuminance reading(s), the first here (meter offset?); kept"),
+            format!(
+                "{n} negative illuminance reading(s), the first here (meter zero offset?): kept \
+                 in the log as read; as intensities they are used as 0"
+            ),
         ));
     }
     Ok(Parsed {

@@ -94,8 +94,9 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     };
     if text.is_empty() {
         return Err(CliError::failed(format!(
-            "{}: error: the {target:?} writer produced nothing",
-            args.output.display()
+            "{}: error: the {} writer produced nothing",
+            args.output.display(),
+            format!("{target:?}").to_lowercase()
         )));
     }
     for w in &warnings {

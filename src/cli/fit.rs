@@ -106,10 +106,10 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     let max_cd = fitted.max_cd();
     let mut out = String::new();
     out.push_str(&format!(
-        "{}: {} plane(s) fitted, symmetry {:?}, max {} cd, Legendre basis\n",
+        "{}: {} plane(s) fitted, symmetry {}, max {} cd, Legendre basis\n",
         path.display(),
         fitted.planes().len(),
-        fitted.symmetry(),
+        fitted.symmetry().name(),
         fixed(max_cd, 3)
     ));
     out.push_str(

@@ -55,7 +55,12 @@ pub fn human(r: &InfoReport) -> String {
     let mut line = |k: &str, v: String| s.push_str(&format!("  {k:<15}{v}\n"));
     line(
         "format",
-        format!("{} {}, type {:?}", r.format, r.version, r.photometric_type).to_string(),
+        format!(
+            "{} {}, type {}",
+            r.format,
+            r.version,
+            r.photometric_type.letter()
+        ),
     );
     line("luminaire", r.name.clone());
     if !r.manufacturer.is_empty() {

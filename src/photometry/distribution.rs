@@ -21,6 +21,18 @@ pub enum Symmetry {
 }
 
 impl Symmetry {
+    /// The name used in user-facing text and on the command line: `none`, `rotational`,
+    /// `c0-c180`, `c90-c270`, `quadrant` (not the Rust variant name).
+    pub fn name(self) -> &'static str {
+        match self {
+            Symmetry::None => "none",
+            Symmetry::Rotational => "rotational",
+            Symmetry::C0C180 => "c0-c180",
+            Symmetry::C90C270 => "c90-c270",
+            Symmetry::Quadrant => "quadrant",
+        }
+    }
+
     /// The C range, in degrees, that the stored planes must cover.
     pub fn stored_range_deg(self) -> (f64, f64) {
         match self {
@@ -108,7 +120,7 @@ pub enum DistributionError {
         value: f64,
     },
     /// The planes do not fit the symmetry.
-    #[error("C-planes {first}..{last} do not fit symmetry {symmetry:?} (which stores {lo}..{hi})")]
+    #[error("C-planes {first}..{last} do not fit symmetry {} (which stores {lo}..{hi})", symmetry.name())]
     SymmetryRange {
         /// First plane.
         first: f64,

@@ -191,7 +191,8 @@ pub enum GonioError {
     Header(String),
     /// The forced symmetry needs planes the log does not have.
     #[error(
-        "symmetry {symmetry:?} needs planes C{lo} and C{hi} (or their mirror images); measured: {measured}"
+        "symmetry {} needs planes C{lo} and C{hi} (or their mirror images); measured: {measured}",
+        symmetry.name()
     )]
     Symmetry {
         /// Forced symmetry.
@@ -624,10 +625,10 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
         warnings.push(Warning::file(
             "symmetry-assumed",
             format!(
-                "the planes measured (C{}) cover only part of the circle; symmetry {:?} is \
+                "the planes measured (C{}) cover only part of the circle; symmetry {} is \
                  assumed, not checked",
                 list(&cs),
-                symmetry
+                symmetry.name()
             ),
         ));
     }

@@ -198,8 +198,8 @@ pub fn to_ldt(d: &Distribution) -> (LdtFile, Vec<Warning>) {
         warnings.push(Warning::file(
             "resampled",
             format!(
-                "type {:?} photometry written as the type C grid it was resampled to",
-                det.photometric_type
+                "type {} photometry written as the type C grid it was resampled to",
+                det.photometric_type.letter()
             ),
         ));
     }
