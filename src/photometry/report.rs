@@ -137,19 +137,24 @@ fn ro(x: Option<f64>) -> Option<f64> {
     x.map(r)
 }
 
+/// The shape's name: a round opening (equal axes) is named as such — `disk`, `cylinder`
+/// (vertical, circular), `sphere` — rather than as an ellipse with equal axes.
 fn shape_name(s: &super::LuminousShape) -> String {
     use super::LuminousShape as L;
+    let round = |a: &f64, b: &f64, yes: &str, no: &str| if a == b { yes } else { no }.to_string();
     match s {
         L::Point => "point".into(),
         L::Rectangle { .. } => "rectangle".into(),
         L::Box { .. } => "box".into(),
-        L::Ellipse { length_m, width_m } => if length_m == width_m {
-            "disk"
-        } else {
-            "ellipse"
-        }
-        .into(),
-        L::VerticalCylinder { .. } => "vertical_cylinder".into(),
+        L::Ellipse { length_m, width_m } => round(length_m, width_m, "disk", "ellipse"),
+        L::VerticalCylinder {
+            length_m, width_m, ..
+        } => round(length_m, width_m, "cylinder", "vertical_cylinder"),
+        L::Ellipsoid {
+            length_m,
+            width_m,
+            height_m,
+        } if length_m == width_m && width_m == height_m => "sphere".into(),
         L::Ellipsoid { .. } => "ellipsoid".into(),
         L::Other { description, .. } => description.clone(),
     }
@@ -221,5 +226,35 @@ pub fn info_report(
                 None => w.message.clone(),
             })
             .collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::LuminousShape as L;
+    use super::shape_name;
+
+    #[test]
+    fn round_openings_are_named_round() {
+        let e = |l, w| L::Ellipse {
+            length_m: l,
+            width_m: w,
+        };
+        let c = |l, w| L::VerticalCylinder {
+            length_m: l,
+            width_m: w,
+            height_m: 0.1,
+        };
+        let s = |l, w, h| L::Ellipsoid {
+            length_m: l,
+            width_m: w,
+            height_m: h,
+        };
+        assert_eq!(shape_name(&e(0.2, 0.2)), "disk");
+        assert_eq!(shape_name(&e(0.3, 0.2)), "ellipse");
+        assert_eq!(shape_name(&c(0.2, 0.2)), "cylinder");
+        assert_eq!(shape_name(&c(0.2, 0.3)), "vertical_cylinder");
+        assert_eq!(shape_name(&s(0.2, 0.2, 0.2)), "sphere");
+        assert_eq!(shape_name(&s(0.2, 0.2, 0.3)), "ellipsoid");
     }
 }
