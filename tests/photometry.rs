@@ -524,6 +524,31 @@ fn type_ab_files_convert_to_ies_unchanged() {
     }
 }
 
+/// Our IES output reads back without warnings about the required keywords it wrote empty
+/// (LM-63-2002: present, value optional); other empty keywords are still reported.
+#[test]
+fn written_required_keywords_left_empty_do_not_warn() {
+    let rec = ldt(1, vec![0.0], vec![0.0, 90.0], vec![vec![100.0, 50.0]]);
+    let (d, _) = from_ldt(&rec).unwrap();
+    let (file, _) = to_ies(&d, WriteVersion::Lm63_2002);
+    let testlab = file.keywords.iter().find(|k| k.name == "TESTLAB").unwrap();
+    assert_eq!(testlab.value, "");
+    let text = candela::formats::ies::write(&file, WriteVersion::Lm63_2002);
+    let back = candela::formats::ies::parse(text.as_bytes()).unwrap();
+    let codes: Vec<&str> = back.warnings.iter().map(|w| w.code.as_str()).collect();
+    assert!(!codes.contains(&"empty-keyword"), "{codes:?}");
+    assert!(!codes.contains(&"missing-keyword"), "{codes:?}");
+    let with_empty_lamp = text.replacen("[TESTLAB]", "[LAMP]\r\n[TESTLAB]", 1);
+    let back = candela::formats::ies::parse(with_empty_lamp.as_bytes()).unwrap();
+    let empty: Vec<&str> = back
+        .warnings
+        .iter()
+        .filter(|w| w.code == "empty-keyword")
+        .map(|w| w.message.as_str())
+        .collect();
+    assert_eq!(empty, ["[LAMP] has an empty value"]);
+}
+
 // ---------------------------------------------------------------- LDT records
 
 fn ldt(isym: i32, c: Vec<f64>, g: Vec<f64>, rows: Vec<Vec<f64>>) -> LdtFile {

@@ -418,7 +418,12 @@ fn keyword_warnings(
                 format!("[{name}] is not an LM-63 keyword (user keywords start with `_`); kept"),
             ));
         }
-        if k.value.trim().is_empty() {
+        // LM-63-2002 requires [TEST] [TESTLAB] [ISSUEDATE] [MANUFAC] to be present, not to
+        // hold a value: an empty one is legal and is what an honest writer (ours included)
+        // puts when the source has none, so only other empty keywords are reported.
+        let required = matches!(version, IesVersion::Lm63_2002 | IesVersion::Lm63_2019)
+            && REQUIRED_2002.iter().any(|n| n.eq_ignore_ascii_case(name));
+        if k.value.trim().is_empty() && !required {
             warnings.push(Warning::at(
                 Pos::new(line, 1),
                 "empty-keyword",
