@@ -8,6 +8,8 @@
 //! `]`, `=`) is ASCII, and ASCII bytes never occur inside a multi-byte UTF-8 sequence, so a
 //! reader may cut the decoded text at any ASCII byte it finds without splitting a character.
 
+use std::borrow::Cow;
+
 use crate::diag::{Pos, Warning};
 
 /// Decoded text of a file and what was unusual about its bytes.
@@ -41,6 +43,16 @@ fn cp1252(b: u8) -> char {
 /// as Windows-1252, which is Latin-1 plus printable characters in 0x80-0x9F),
 /// `mixed-line-ends` (more than one of CRLF, LF and lone CR).
 pub fn decode(bytes: &[u8]) -> Decoded {
+    let (text, warnings) = decode_borrowed(bytes);
+    Decoded {
+        text: text.into_owned(),
+        warnings,
+    }
+}
+
+/// [`decode`] without copying: valid UTF-8 (the usual case) is borrowed from `bytes`, so a
+/// reader that only needs `&str` saves a copy of the whole file. Same text, same warnings.
+pub fn decode_borrowed(bytes: &[u8]) -> (Cow<'_, str>, Vec<Warning>) {
     let mut warnings = Vec::new();
     let mut body = bytes;
     if let Some(rest) = body.strip_prefix(&[0xEF, 0xBB, 0xBF]) {
@@ -52,7 +64,7 @@ pub fn decode(bytes: &[u8]) -> Decoded {
         ));
     }
     let text = match std::str::from_utf8(body) {
-        Ok(s) => s.to_string(),
+        Ok(s) => Cow::Borrowed(s),
         Err(e) => {
             let at = e.valid_up_to();
             let pos = pos_at(&String::from_utf8_lossy(&body[..at]), at);
@@ -64,7 +76,7 @@ pub fn decode(bytes: &[u8]) -> Decoded {
                     body[at]
                 ),
             ));
-            body.iter().map(|&b| cp1252(b)).collect()
+            Cow::Owned(body.iter().map(|&b| cp1252(b)).collect())
         }
     };
     let ends = count_line_ends(text.as_bytes());
@@ -81,7 +93,7 @@ pub fn decode(bytes: &[u8]) -> Decoded {
             ),
         ));
     }
-    Decoded { text, warnings }
+    (text, warnings)
 }
 
 /// How many line ends of each kind a text holds.

@@ -102,7 +102,7 @@ fn simple(b: &[u8]) -> Option<Number> {
 /// Scan `[-+]digits[.digits]` from `b[i]` on: where the scan stopped, and the number if
 /// what was scanned is one (at most 15 digits). The tokenizer calls this directly, so a
 /// token that ends where the scan stopped is read in the same pass that finds its end.
-#[inline]
+#[inline(always)]
 pub(crate) fn scan_simple(b: &[u8], mut i: usize) -> (usize, Option<Number>) {
     let n = b.len();
     let negative = i < n && b[i] == b'-';
@@ -137,7 +137,14 @@ pub(crate) fn scan_simple(b: &[u8], mut i: usize) -> (usize, Option<Number>) {
     if int_len + frac_len == 0 || int_len + frac_len > 15 {
         return (i, None);
     }
-    let v = mantissa as f64 / POW10[frac_len];
+    // At most 15 digits, so the mantissa is below 2^53: exact as i64 and as f64 (and the
+    // signed conversion is one instruction). Dividing by 10^0 is skipped, not just cheap.
+    let m = mantissa as i64 as f64;
+    let v = if frac_len == 0 {
+        m
+    } else {
+        m / POW10[frac_len]
+    };
     let number = Number {
         value: if negative { -v } else { v },
         comma: sep == Some(b','),

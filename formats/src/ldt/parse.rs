@@ -42,8 +42,8 @@ const TEXT_LIMIT: usize = 80;
 /// assert_eq!(ldt.intensities.len(), 1);
 /// ```
 pub fn parse(bytes: &[u8]) -> Result<Parsed<LdtFile>, ParseError> {
-    let decoded = text::decode(bytes);
-    let src = decoded.text.as_str();
+    let (decoded, decode_warnings) = text::decode_borrowed(bytes);
+    let src: &str = &decoded;
     if src.trim().is_empty() {
         return Err(ParseError::new(
             Pos::new(1, 1),
@@ -55,7 +55,7 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<LdtFile>, ParseError> {
         iter: text::LineIter::new(src),
         line_no: 0,
         last_line: "",
-        warnings: decoded.warnings,
+        warnings: decode_warnings,
         comma: None,
         commas: 0,
     };
@@ -681,30 +681,45 @@ impl<'a> Reader<'a> {
         Ok((v as usize, pos))
     }
 
-    /// The next number of the numeric tail.
-    #[inline]
+    /// The next number of the numeric tail. Inlined into the loops that read the tail;
+    /// everything but the common case is in out-of-line functions.
+    #[inline(always)]
     fn tail_number<'t>(
         &mut self,
         tail: &mut Tail<'t>,
         field: impl Fn() -> String,
     ) -> Result<f64, ParseError> {
+        if let Some(v) = tail.next_plain() {
+            return Ok(v);
+        }
         let Some(tok) = tail.next_token() else {
-            let (line, col) = tail.end();
-            let (line, col) = (line.max(1), col);
-            return Err(ParseError::new(
-                Pos::new(line, col),
-                format!("file ended at line {line} while reading {}", field()),
-            ));
+            return Err(tail_ended(tail, &field));
         };
+        match tok.number {
+            Some(n) if !n.comma => Ok(n.value),
+            _ => self.tail_number_slow(tail, &tok, &field),
+        }
+    }
+
+    /// A tail token that the one-pass scan did not read plainly: decimal comma, exponent,
+    /// long mantissa, or not a number.
+    #[cold]
+    #[inline(never)]
+    fn tail_number_slow(
+        &mut self,
+        tail: &Tail<'_>,
+        tok: &Token<'_>,
+        field: &dyn Fn() -> String,
+    ) -> Result<f64, ParseError> {
         match tok.number.map_or_else(|| parse_number(tok.text), Ok) {
             Ok(n) => {
                 if n.comma {
-                    self.note_comma(tail.pos_of(&tok), &field);
+                    self.note_comma(tail.pos_of(tok), field);
                 }
                 Ok(n.value)
             }
             Err(e) => Err(ParseError::new(
-                tail.pos_of(&tok),
+                tail.pos_of(tok),
                 format!(
                     "{}: {}, found '{}'",
                     field(),
@@ -717,6 +732,18 @@ impl<'a> Reader<'a> {
             )),
         }
     }
+}
+
+/// The error for a tail that ended while reading `field`.
+#[cold]
+#[inline(never)]
+fn tail_ended(tail: &Tail<'_>, field: &dyn Fn() -> String) -> ParseError {
+    let (line, col) = tail.end();
+    let (line, col) = (line.max(1), col);
+    ParseError::new(
+        Pos::new(line, col),
+        format!("file ended at line {line} while reading {}", field()),
+    )
 }
 
 /// One whitespace-separated token of the numeric tail.
@@ -771,7 +798,52 @@ impl<'a> Tail<'a> {
         )
     }
 
-    #[inline]
+    /// The common case of [`Tail::next_token`] in one tight pass: a plain number
+    /// (`[-+]digits[.digits]`, at most 15 digits) alone on its line, after LF or CRLF
+    /// line ends, spaces and tabs. Anything else (a lone CR, a second value on a line, a
+    /// comma, an exponent, a non-number, the end of the text) returns `None` and leaves the
+    /// state untouched, so [`Tail::next_token`] reads it with full care.
+    #[inline(always)]
+    fn next_plain(&mut self) -> Option<f64> {
+        let b = self.text.as_bytes();
+        let mut i = self.at;
+        let mut line = self.line;
+        let mut line_start = self.line_start;
+        let mut fresh = self.fresh_line;
+        loop {
+            match *b.get(i)? {
+                b'\n' => {
+                    i += 1;
+                    line += 1;
+                    line_start = i;
+                    fresh = true;
+                }
+                b'\r' if b.get(i + 1) == Some(&b'\n') => i += 1,
+                b' ' | b'\t' => i += 1,
+                _ => break,
+            }
+        }
+        if !fresh {
+            return None;
+        }
+        let start = i;
+        let (stop, number) = scan_simple(b, start);
+        let n = number?;
+        if n.comma
+            || b.get(stop)
+                .is_some_and(|&c| c > b' ' || !c.is_ascii_whitespace())
+        {
+            return None;
+        }
+        self.at = stop;
+        self.line = line;
+        self.line_start = line_start;
+        self.fresh_line = false;
+        self.last = (start, line, line_start);
+        Some(n.value)
+    }
+
+    #[inline(always)]
     fn next_token(&mut self) -> Option<Token<'a>> {
         let b = self.text.as_bytes();
         let mut i = self.at;
