@@ -108,42 +108,36 @@ pub struct LineEnds {
 }
 
 /// Count CRLF, LF and lone CR line ends. This runs over every byte of every file, so the
-/// counts are taken 128 bytes at a time into `u8` lanes, which the compiler vectorises.
+/// three counts are taken in one pass, 128 bytes at a time into `u8` lanes, which the
+/// compiler vectorises. A CR at the end of one chunk pairs with the LF that starts the next.
 pub fn count_line_ends(bytes: &[u8]) -> LineEnds {
     const CHUNK: usize = 128;
-    let count = |hay: &[u8], needle: u8| -> usize {
-        let mut chunks = hay.chunks_exact(CHUNK);
-        let mut n = 0usize;
-        for c in &mut chunks {
-            n += usize::from(
-                c.iter()
-                    .fold(0u8, |acc, &b| acc.wrapping_add(u8::from(b == needle))),
-            );
-        }
-        n + chunks.remainder().iter().filter(|&&b| b == needle).count()
+    let (mut lf, mut cr, mut crlf) = (0usize, 0usize, 0usize);
+    // Pairs (bytes[i], bytes[i + 1]) for i in 0..len-1; plus the last byte alone.
+    let Some((&last, _)) = bytes.split_last() else {
+        return LineEnds::default();
     };
-    let lf = count(bytes, b'\n');
-    let cr = count(bytes, b'\r');
-    let crlf = if cr == 0 || lf == 0 {
-        0
-    } else {
-        // Pairs (bytes[i], bytes[i + 1]) == (CR, LF).
-        let (a, b) = (&bytes[..bytes.len() - 1], &bytes[1..]);
-        let mut n = 0usize;
-        let mut ca = a.chunks_exact(CHUNK);
-        let mut cb = b.chunks_exact(CHUNK);
-        for (x, y) in (&mut ca).zip(&mut cb) {
-            n += usize::from(x.iter().zip(y).fold(0u8, |acc, (&p, &q)| {
-                acc.wrapping_add(u8::from(p == b'\r') & u8::from(q == b'\n'))
-            }));
+    let (a, b) = (&bytes[..bytes.len() - 1], &bytes[1..]);
+    let mut ca = a.chunks_exact(CHUNK);
+    let mut cb = b.chunks_exact(CHUNK);
+    for (x, y) in (&mut ca).zip(&mut cb) {
+        let (mut l, mut c, mut p) = (0u8, 0u8, 0u8);
+        for (&u, &v) in x.iter().zip(y) {
+            l = l.wrapping_add(u8::from(u == b'\n'));
+            c = c.wrapping_add(u8::from(u == b'\r'));
+            p = p.wrapping_add(u8::from(u == b'\r') & u8::from(v == b'\n'));
         }
-        n + ca
-            .remainder()
-            .iter()
-            .zip(cb.remainder())
-            .filter(|&(&p, &q)| p == b'\r' && q == b'\n')
-            .count()
-    };
+        lf += usize::from(l);
+        cr += usize::from(c);
+        crlf += usize::from(p);
+    }
+    for (&u, &v) in ca.remainder().iter().zip(cb.remainder()) {
+        lf += usize::from(u == b'\n');
+        cr += usize::from(u == b'\r');
+        crlf += usize::from(u == b'\r' && v == b'\n');
+    }
+    lf += usize::from(last == b'\n');
+    cr += usize::from(last == b'\r');
     LineEnds {
         crlf,
         lf: lf - crlf,
