@@ -193,14 +193,8 @@ fn run_inner(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         let t = Instant::now();
         // Meshing is cheap next to the direct stage; redoing it is how the dump is checked
         // against the scene (patch count, areas, reflectances).
-        let coarse = crate::mesh::build(&scene).map_err(|e| CliError::in_file(&args.scene, e))?;
-        let g0 = Geometry::new(&coarse, &extra);
-        let rule = crate::mesh::RefineRule::from_settings(&scene.mesh);
-        let fresh = crate::mesh::refine_oriented(
-            &coarse,
-            &|p, n| crate::radiosity::direct::illuminance_at(&g0, &luminaires, p, n, &[]).0,
-            &rule,
-        );
+        let fresh = crate::pipeline::mesh_stage::mesh_scene(&scene, &luminaires, &extra)
+            .map_err(|e| CliError::in_file(&args.scene, e))?;
         let (mesh, lux, read) = read_mesh_and_direct(dir, &fresh)?;
         files.extend(read);
         let geom = Geometry::new(&mesh, &extra);
@@ -216,16 +210,8 @@ fn run_inner(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         (mesh, geom, d)
     } else {
         let t = Instant::now();
-        let coarse = crate::mesh::build(&scene).map_err(|e| CliError::in_file(&args.scene, e))?;
-        let mesh: Mesh = {
-            let g0 = Geometry::new(&coarse, &extra);
-            let rule = crate::mesh::RefineRule::from_settings(&scene.mesh);
-            crate::mesh::refine_oriented(
-                &coarse,
-                &|p, n| crate::radiosity::direct::illuminance_at(&g0, &luminaires, p, n, &[]).0,
-                &rule,
-            )
-        };
+        let mesh: Mesh = crate::pipeline::mesh_stage::mesh_scene(&scene, &luminaires, &extra)
+            .map_err(|e| CliError::in_file(&args.scene, e))?;
         let geom = Geometry::new(&mesh, &extra);
         times.push(("mesh".into(), t.elapsed().as_secs_f64()));
         let t = Instant::now();

@@ -10,6 +10,7 @@ pub mod chart;
 pub mod checkpoint;
 pub mod demo;
 pub mod dump;
+pub mod mesh_stage;
 pub mod report;
 pub mod stages;
 

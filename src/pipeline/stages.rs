@@ -200,12 +200,14 @@ pub fn render(req: &RenderRequest) -> Result<RenderOutcome, PipelineError> {
             dump.luminaire(name, d);
         }
         pb.set_message("meshing");
+        let luminaires: Vec<Luminaire> = lums.iter().map(|(_, _, l)| l.clone()).collect();
         let mesh = t
-            .time("mesh", || crate::mesh::build(&scene))
+            .time("mesh", || {
+                super::mesh_stage::mesh_scene(&scene, &luminaires, &luminaire_points)
+            })
             .map_err(|e| PipelineError::in_file(&req.scene, e.message))?;
         dump.mesh(&mesh);
         pb.set_message(format!("direct light on {} patches", mesh.patches.len()));
-        let luminaires: Vec<Luminaire> = lums.iter().map(|(_, _, l)| l.clone()).collect();
         let geom = t.time("geometry", || {
             radiosity::Geometry::new(&mesh, &luminaire_points)
         });
