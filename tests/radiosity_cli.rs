@@ -253,3 +253,25 @@ fn progressive_reaches_one_percent_in_the_stiff_furnished_room() {
     let e = (avg(&pr) - avg(&cg)).abs() / avg(&cg);
     assert!(e < 0.01, "{} vs {}: {e}", avg(&pr), avg(&cg));
 }
+
+/// `render --dump` and `solve` mesh a scene through one stage, so a render's dump feeds
+/// `solve --from` and gives the grid a fresh solve gives.
+#[test]
+fn render_dump_feeds_solve_from() {
+    let d = test_dir("render-dump-feeds-solve");
+    let room = "[room]\nsize = [4.0, 5.0, 3.0]\nreflectance = { floor = 0.2, walls = 0.5, ceiling = 0.7 }\n[[object]]\nbuiltin = \"table\"\nposition = [2.0, 2.5, 0.0]\n[[grid]]\nname = \"workplane\"\nheight = 0.8\ncount = [8, 10]\n[camera]\nposition = [3.6, 0.4, 1.7]\nlook_at = [2.0, 2.3, 0.5]\nfov_deg = 60\nsize = [64, 48]\n";
+    let s = scene(&d, &format!("{room}[mesh]\npatch_size = 0.5\n"));
+    let out = candela_in(&d, &["render", &s, "-o", "r.png", "--dump", "r", "-q"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let from = json(
+        &d,
+        &["solve", &s, "--from", "r", "-o", "from.csv", "--json"],
+    );
+    assert_eq!(from["work"]["direct_rays"], 0);
+    let fresh = json(&d, &["solve", &s, "-o", "fresh.csv", "--json"]);
+    assert_eq!(from["grids"], fresh["grids"]);
+}
