@@ -136,11 +136,7 @@ fn invalid_logs_fail_at_line_and_column() {
     ];
     let mut listed: Vec<&str> = cases.iter().map(|c| c.0).collect();
     listed.sort();
-    let mut on_disk: Vec<String> = std::fs::read_dir(fixture("gonio/invalid"))
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    on_disk.sort();
+    let on_disk = crate::util::fixture_names("gonio/invalid");
     assert_eq!(listed, on_disk, "every invalid log is checked");
     for &(file, line, column, words) in cases {
         let e = read(&format!("gonio/invalid/{file}")).expect_err(file);

@@ -497,11 +497,7 @@ fn invalid_fixtures_fail_with_line_column_and_field() {
     ];
     let mut listed: Vec<String> = cases.iter().map(|c| c.0.to_string()).collect();
     listed.sort();
-    let mut on_disk: Vec<String> = std::fs::read_dir(fixture("ldt/invalid"))
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    on_disk.sort();
+    let on_disk = crate::util::fixture_names("ldt/invalid");
     assert_eq!(listed, on_disk, "every invalid fixture is checked");
     for &(file, line, column, words) in cases {
         let e = read_fixture(&format!("ldt/invalid/{file}")).expect_err(file);

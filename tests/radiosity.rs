@@ -638,8 +638,10 @@ fn grid_matches_patch_irradiance_and_dumps_read_back() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// Not a check: prints where the pair work's time goes (kernels, visibility), for
+/// profiling. Run with `--ignored --nocapture`.
 #[test]
-#[ignore]
+#[ignore = "prints a profile; asserts nothing"]
 fn profile_pair_costs() {
     let mut m = box_room(DVec3::new(4.0, 5.0, 3.0), 4.5, 0.5);
     add_block(

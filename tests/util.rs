@@ -35,3 +35,13 @@ pub fn test_dir(name: &str) -> PathBuf {
     std::fs::create_dir_all(&d).unwrap();
     d
 }
+
+/// The file names in a fixture folder, sorted: for tests that check every fixture is listed.
+pub fn fixture_names(rel: &str) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(fixture(rel))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}

@@ -408,8 +408,10 @@ mod tests {
 #[cfg(test)]
 mod far_tests {
     use super::*;
+    /// Not a check: prints the far-field kernel's error against the exact one by distance,
+    /// which is how the switch-over distances were chosen. Run with `--ignored --nocapture`.
     #[test]
-    #[ignore]
+    #[ignore = "prints a table for tuning; asserts nothing"]
     fn print_far_errors() {
         for m in [2, 3] {
             for c in [3.0, 5.0, 7.0, 10.0, 15.0, 20.0, 30.0] {
