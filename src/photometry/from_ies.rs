@@ -17,17 +17,6 @@ use super::details::{IesDetails, PhotometricKind, SourceDetails, Tilt};
 use super::shape::{FOOT_M, ies_shape};
 use super::{Distribution, LuminaireInfo, PhotometryError, SourceFormat, Symmetry, types_ab};
 
-/// The edition as a short string.
-pub fn version_name(v: IesVersion) -> &'static str {
-    match v {
-        IesVersion::Lm63_1986 => "LM-63-1986",
-        IesVersion::Lm63_1991 => "LM-63-1991",
-        IesVersion::Lm63_1995 => "LM-63-1995",
-        IesVersion::Lm63_2002 => "LM-63-2002",
-        IesVersion::Lm63_2019 => "LM-63-2019",
-    }
-}
-
 /// The factor that turns file values into cd.
 pub fn candela_factor(f: &IesFile) -> f64 {
     let blpf = match f.version {
@@ -99,7 +88,7 @@ fn info_of(f: &IesFile) -> LuminaireInfo {
         catalog_number: kw("LUMCAT"),
         source: SourceFormat {
             format: "ies".into(),
-            version: version_name(f.version).into(),
+            version: f.version.name().into(),
         },
         lamp_flux_lm: (f.lumens_per_lamp > 0.0).then_some(f.lumens_per_lamp * f.lamp_count),
         lamp_count: f.lamp_count,
@@ -131,7 +120,7 @@ pub fn from_ies(f: &IesFile) -> Result<(Distribution, Vec<Warning>), PhotometryE
                 format!(
                     "record B field 2 is {} but is 'future use' (1) in {}; not applied",
                     f.ballast_lamp_factor,
-                    version_name(f.version)
+                    f.version.name()
                 ),
             )),
         _ => {}

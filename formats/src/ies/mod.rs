@@ -34,6 +34,19 @@ pub enum IesVersion {
     Lm63_2019,
 }
 
+impl IesVersion {
+    /// The edition as a short string (`LM-63-2002`).
+    pub fn name(self) -> &'static str {
+        match self {
+            IesVersion::Lm63_1986 => "LM-63-1986",
+            IesVersion::Lm63_1991 => "LM-63-1991",
+            IesVersion::Lm63_1995 => "LM-63-1995",
+            IesVersion::Lm63_2002 => "LM-63-2002",
+            IesVersion::Lm63_2019 => "LM-63-2019",
+        }
+    }
+}
+
 /// One `[KEYWORD] value` line (with `[MORE]` continuations joined by `\n`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Keyword {

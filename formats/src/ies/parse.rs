@@ -155,17 +155,6 @@ fn limits(v: IesVersion) -> (usize, usize) {
     }
 }
 
-/// The edition's name for messages.
-pub(crate) fn version_name(v: IesVersion) -> &'static str {
-    match v {
-        IesVersion::Lm63_1986 => "LM-63-1986",
-        IesVersion::Lm63_1991 => "LM-63-1991",
-        IesVersion::Lm63_1995 => "LM-63-1995",
-        IesVersion::Lm63_2002 => "LM-63-2002",
-        IesVersion::Lm63_2019 => "LM-63-2019",
-    }
-}
-
 /// Recognise the version tag on line 1: trimmed, case-insensitive, inner spaces tolerated
 /// with a warning. Returns the version and whether line 1 is a tag.
 fn detect_version(line: &str, warnings: &mut Vec<Warning>) -> (IesVersion, bool) {
@@ -199,7 +188,7 @@ fn detect_version(line: &str, warnings: &mut Vec<Warning>) -> (IesVersion, bool)
                     "version-tag",
                     format!(
                         "the version tag `{t}` has spaces inside; read as {}",
-                        version_name(v)
+                        v.name()
                     ),
                 ));
             }
@@ -313,7 +302,7 @@ fn read_header(t: &str, warnings: &mut Vec<Warning>) -> Result<Header, ParseErro
                 "{} label line(s) are longer than the {label_limit} characters {} allows; \
                  the first is line {line} with {n}",
                 long.count,
-                version_name(version)
+                version.name()
             ),
         ));
     }
@@ -439,7 +428,7 @@ fn keyword_warnings(
                     "missing-keyword",
                     format!(
                         "{} requires the keywords {}; missing: {}",
-                        version_name(version),
+                        version.name(),
                         REQUIRED_2002
                             .iter()
                             .map(|n| format!("[{n}]"))
@@ -471,7 +460,7 @@ fn keyword_warnings(
                     "newer-keywords",
                     format!(
                         "the file is tagged {} but uses keywords introduced in LM-63-2002: {}",
-                        version_name(version),
+                        version.name(),
                         newer
                             .iter()
                             .map(|(n, _)| format!("[{n}]"))
@@ -800,7 +789,7 @@ fn read_file(t: &str, warnings: &mut Vec<Warning>) -> Result<IesFile, ParseError
                 format!(
                     "record B value 2 is \"future use\" in {} and should be 1, found {}; \
                      kept as written",
-                    version_name(h.version),
+                    h.version.name(),
                     show(b_tok[1].text)
                 ),
             ));
@@ -887,7 +876,7 @@ fn read_file(t: &str, warnings: &mut Vec<Warning>) -> Result<IesFile, ParseError
                 "{} data line(s) are longer than the {data_limit} characters {} allows; \
                  the first is line {line} with {n}",
                 s.lx.long.count,
-                version_name(h.version)
+                h.version.name()
             ),
         ));
     }

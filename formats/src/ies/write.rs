@@ -90,7 +90,7 @@ pub fn write_checked(file: &IesFile, version: WriteVersion) -> Parsed<String> {
             format!(
                 "{} label line(s) written as free text; {} readers expect only [KEYWORD] lines",
                 file.label_lines.len(),
-                super::parse::version_name(version.version())
+                version.version().name()
             ),
         ));
         for l in &file.label_lines {
@@ -223,7 +223,7 @@ impl Writer {
                 "missing-keyword",
                 format!(
                     "{} requires [TEST] [TESTLAB] [ISSUEDATE] [MANUFAC]; the record lacks {}",
-                    super::parse::version_name(version.version()),
+                    version.version().name(),
                     missing
                         .iter()
                         .map(|n| format!("[{n}]"))
