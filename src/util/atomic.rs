@@ -5,6 +5,9 @@
 //! hundreds of files and an fsync each cost most of its run time, while what make and
 //! rsync need is the atomic rename, not durability across a power cut.
 //! `tempfile` creates files 0600; outputs get ordinary 0666-minus-umask permissions.
+//! A target that exists and is not a regular file (`/dev/null`, a FIFO, a terminal) is
+//! written in place: renaming over it would replace a device with a file, which as root
+//! breaks the whole machine.
 
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
@@ -17,6 +20,12 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
             Err(e) if e.kind() == io::ErrorKind::BrokenPipe => Ok(()),
             r => r,
         };
+    }
+    if let Ok(meta) = std::fs::metadata(path) {
+        if !meta.is_file() && !meta.is_dir() {
+            let mut out = std::fs::OpenOptions::new().write(true).open(path)?;
+            return out.write_all(bytes).and_then(|_| out.flush());
+        }
     }
     let dir = path
         .parent()
@@ -73,5 +82,42 @@ impl AtomicOutputs {
             written += 1;
         }
         Ok(written)
+    }
+}
+
+#[cfg(all(test, unix))]
+mod tests {
+    use super::*;
+    use std::os::unix::fs::FileTypeExt;
+
+    #[test]
+    fn a_fifo_target_is_written_through_not_replaced() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("pipe");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        if !made.map(|s| s.success()).unwrap_or(false) {
+            eprintln!("mkfifo unavailable; skipped");
+            return;
+        }
+        let reader = {
+            let fifo = fifo.clone();
+            std::thread::spawn(move || std::fs::read(fifo).unwrap())
+        };
+        write_atomic(&fifo, b"C0 gamma 0").unwrap();
+        // Checked before joining: a replaced FIFO would leave the reader blocked for ever.
+        let kind = std::fs::symlink_metadata(&fifo).unwrap().file_type();
+        assert!(kind.is_fifo(), "the FIFO was replaced by a {kind:?}");
+        assert_eq!(reader.join().unwrap(), b"C0 gamma 0");
+    }
+
+    #[test]
+    fn a_regular_target_is_replaced_whole() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("out.ies");
+        std::fs::write(&path, b"a much longer old content").unwrap();
+        write_atomic(&path, b"new").unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), b"new");
+        let leftovers = std::fs::read_dir(dir.path()).unwrap().count();
+        assert_eq!(leftovers, 1, "a temporary file was left behind");
     }
 }
