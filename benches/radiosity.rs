@@ -17,10 +17,11 @@ use glam::DVec3;
 
 /// The table-and-chair room of fixtures/scenes/table-chair.toml at a patch size, and
 /// its luminaires.
-fn scene(patch_size_m: f64) -> (Mesh, Vec<Luminaire>) {
+fn scene(patch_size_m: f64) -> (candela::scene::Scene, Mesh, Vec<Luminaire>) {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let dir = root.join("fixtures/scenes");
-    let text = std::fs::read_to_string(dir.join("table-chair.toml")).unwrap();
+    let file = std::env::var("CANDELA_BENCH_SCENE").unwrap_or_else(|_| "table-chair.toml".into());
+    let text = std::fs::read_to_string(dir.join(file)).unwrap();
     let text = text.replace("patch_size = 0.25", &format!("patch_size = {patch_size_m}"));
     let s = candela::scene::Scene::from_str(&text, &dir).unwrap();
     let mesh = candela::mesh::build(&s).unwrap();
@@ -32,7 +33,7 @@ fn scene(patch_size_m: f64) -> (Mesh, Vec<Luminaire>) {
             Luminaire::new(Arc::new(d), l.position_m, l.rotation(), l.flux_scale)
         })
         .collect();
-    (mesh, lums)
+    (s, mesh, lums)
 }
 
 fn vm_hwm_mb() -> f64 {
@@ -105,12 +106,12 @@ fn main() {
     );
     let mut curves = Vec::new();
     for &target in &sizes {
-        let (m, lums) = scene((97.0 / target as f64).sqrt());
+        let (sc, m, lums) = scene((97.0 / target as f64).sqrt());
         let n = m.patches.len();
         let rho: Vec<[f64; 3]> = m.patches.iter().map(|p| p.reflectance).collect();
         let t = Instant::now();
         let pts: Vec<DVec3> = lums.iter().map(|l| l.position).collect();
-        let g = Geometry::new(&m, &pts);
+        let g = candela::pipeline::mesh_stage::enclosed(Geometry::new(&m, &pts), &sc);
         let geom_s = t.elapsed().as_secs_f64();
         let t = Instant::now();
         let d = direct(&g, &lums);
@@ -126,7 +127,17 @@ fn main() {
             let r = solve(&g, &rho, &d, &opts, None).unwrap();
             r.exitance.iter().map(luminous).collect()
         });
-        for solver in [Solver::ConjugateGradient, Solver::Progressive] {
+        let solvers: Vec<Solver> = std::env::var("CANDELA_BENCH_SOLVERS")
+            .unwrap_or_else(|_| "hierarchical,cg,progressive".into())
+            .split(',')
+            .filter_map(|s| match s.trim() {
+                "hierarchical" => Some(Solver::Hierarchical),
+                "cg" => Some(Solver::ConjugateGradient),
+                "progressive" => Some(Solver::Progressive),
+                _ => None,
+            })
+            .collect();
+        for solver in solvers {
             if solver == Solver::ConjugateGradient && !fits {
                 println!(
                     "{n:>7} {:>20} (dense matrix would need {:.1} GB: skipped)",

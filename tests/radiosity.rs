@@ -134,7 +134,7 @@ fn rotational(f: impl Fn(f64) -> f64, step: f64) -> Arc<dyn IntensityModel> {
     )
 }
 
-fn isotropic(cd: f64) -> Arc<dyn IntensityModel> {
+pub fn isotropic(cd: f64) -> Arc<dyn IntensityModel> {
     rotational(|_| cd, 90.0)
 }
 

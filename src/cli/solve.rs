@@ -28,9 +28,10 @@ use serde::Serialize;
 
 use super::{CliError, Ctx, depfile, load};
 use crate::mesh::Mesh;
+use crate::pipeline::mesh_stage::enclosed;
 use crate::radiosity::grid::{self, GridValue};
 use crate::radiosity::{
-    Geometry, Luminaire, Radiosity, SolveOptions, Solver, StopRule, direct, dump, solve,
+    Geometry, Luminaire, Radiosity, SolveOptions, StopRule, direct, dump, solve,
 };
 use crate::util::{AtomicOutputs, fixed, json_f64};
 
@@ -99,18 +100,6 @@ struct Report {
     grids: Vec<GridReport>,
 }
 
-/// Parse `--solver`.
-fn solver_of(name: Option<&str>) -> Result<Solver, String> {
-    match name.unwrap_or("auto") {
-        "auto" => Ok(Solver::Auto),
-        "progressive" | "pr" => Ok(Solver::Progressive),
-        "cg" | "conjugate-gradient" => Ok(Solver::ConjugateGradient),
-        other => Err(format!(
-            "unknown solver `{other}` (expected auto, progressive or cg)"
-        )),
-    }
-}
-
 /// Run `candela solve`.
 pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     let pool = rayon::ThreadPoolBuilder::new()
@@ -141,8 +130,10 @@ fn run_inner(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         };
         CliError::usage(format!("{what}: {e}"))
     })?;
-    let solver = solver_of(args.solver.as_deref().or(scene.solve.solver.as_deref()))
-        .map_err(CliError::usage)?;
+    let solver = crate::pipeline::stages::solver_of(
+        args.solver.as_deref().or(scene.solve.solver.as_deref()),
+    )
+    .map_err(CliError::usage)?;
     let grid_name = match (&args.grid, &args.output) {
         (Some(n), _) => {
             if scene.grid(n).is_none() {
@@ -197,7 +188,7 @@ fn run_inner(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
             .map_err(|e| CliError::in_file(&args.scene, e))?;
         let (mesh, lux, read) = read_mesh_and_direct(dir, &fresh)?;
         files.extend(read);
-        let geom = Geometry::new(&mesh, &extra);
+        let geom = enclosed(Geometry::new(&mesh, &extra), &scene);
         let incident_lm = lux.iter().zip(&geom.areas_m2).map(|(e, a)| e * a).sum();
         let d = crate::radiosity::Direct {
             lux,
@@ -212,7 +203,7 @@ fn run_inner(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         let t = Instant::now();
         let mesh: Mesh = crate::pipeline::mesh_stage::mesh_scene(&scene, &luminaires, &extra)
             .map_err(|e| CliError::in_file(&args.scene, e))?;
-        let geom = Geometry::new(&mesh, &extra);
+        let geom = enclosed(Geometry::new(&mesh, &extra), &scene);
         times.push(("mesh".into(), t.elapsed().as_secs_f64()));
         let t = Instant::now();
         let d = direct(&geom, &luminaires);

@@ -11,6 +11,15 @@ use crate::mesh::{self, Mesh, MeshError, RefineRule};
 use crate::radiosity::{self, Geometry, Luminaire};
 use crate::scene::Scene;
 
+/// `geometry` told about the scene's box room, if it has one (see
+/// [`Geometry::with_enclosure`]).
+pub fn enclosed(geometry: Geometry, scene: &Scene) -> Geometry {
+    match &scene.room {
+        Some(room) => geometry.with_enclosure(room.size_m, room.opening_polygons()),
+        None => geometry,
+    }
+}
+
 /// Mesh `scene` and refine it under `luminaires`. `extra_points` are the points (luminaire
 /// positions, grid points) that decide which patches can occlude; they change what is
 /// traced, never the illuminance, so the mesh does not depend on them.

@@ -209,7 +209,7 @@ pub fn render(req: &RenderRequest) -> Result<RenderOutcome, PipelineError> {
         dump.mesh(&mesh);
         pb.set_message(format!("direct light on {} patches", mesh.patches.len()));
         let geom = t.time("geometry", || {
-            radiosity::Geometry::new(&mesh, &luminaire_points)
+            super::mesh_stage::enclosed(radiosity::Geometry::new(&mesh, &luminaire_points), &scene)
         });
         let direct = t.time("direct", || radiosity::direct(&geom, &luminaires));
         dump.direct(&mesh, &direct);
@@ -390,10 +390,11 @@ fn picture_bytes(
 pub fn solver_of(name: Option<&str>) -> Result<radiosity::Solver, String> {
     match name {
         None | Some("auto") => Ok(radiosity::Solver::Auto),
-        Some("progressive") => Ok(radiosity::Solver::Progressive),
+        Some("progressive") | Some("pr") => Ok(radiosity::Solver::Progressive),
         Some("cg") | Some("conjugate-gradient") => Ok(radiosity::Solver::ConjugateGradient),
+        Some("hierarchical") | Some("hr") => Ok(radiosity::Solver::Hierarchical),
         Some(other) => Err(format!(
-            "unknown solver `{other}` (expected auto, progressive or conjugate-gradient)"
+            "unknown solver `{other}` (expected auto, progressive, conjugate-gradient or hierarchical)"
         )),
     }
 }

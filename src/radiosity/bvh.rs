@@ -191,6 +191,12 @@ impl Bvh {
     /// relative 1e-9 of either end do not count, so a point on a surface does not shadow
     /// itself.
     pub fn occluded(&self, a: DVec3, b: DVec3, skip: &[u32]) -> bool {
+        self.occluded_except(a, b, &|p| skip.contains(&p))
+    }
+
+    /// [`Bvh::occluded`], ignoring every patch for which `skip` says yes (the hierarchy
+    /// skips whole planar groups: a segment leaving a plane cannot cross it again).
+    pub fn occluded_except(&self, a: DVec3, b: DVec3, skip: &impl Fn(u32) -> bool) -> bool {
         if self.tris.is_empty() {
             return false;
         }
@@ -208,7 +214,7 @@ impl Bvh {
             if node.count > 0 {
                 let s = node.start as usize;
                 for k in s..s + node.count as usize {
-                    if skip.contains(&self.patch_of[k]) {
+                    if skip(self.patch_of[k]) {
                         continue;
                     }
                     if self.tris[k].hit(a, d, t_min, t_max).is_some() {
@@ -229,6 +235,17 @@ impl Bvh {
     /// patches whose points lie within `r` of these centres". Tested on boxes grown by
     /// `r`, so it may say yes where the exact answer is no, never the other way round.
     pub fn near_segment(&self, a: DVec3, b: DVec3, r: f64, skip: &[u32]) -> bool {
+        self.near_segment_except(a, b, r, &|p| skip.contains(&p))
+    }
+
+    /// [`Bvh::near_segment`], ignoring every patch for which `skip` says yes.
+    pub fn near_segment_except(
+        &self,
+        a: DVec3,
+        b: DVec3,
+        r: f64,
+        skip: &impl Fn(u32) -> bool,
+    ) -> bool {
         if self.tris.is_empty() {
             return false;
         }
@@ -250,9 +267,6 @@ impl Bvh {
             if node.count > 0 {
                 let s = node.start as usize;
                 for k in s..s + node.count as usize {
-                    if skip.contains(&self.patch_of[k]) {
-                        continue;
-                    }
                     let t = &self.tris[k];
                     let mut tb = Aabb::empty();
                     for p in [t.v0, t.v0 + t.e1, t.v0 + t.e2] {
@@ -260,7 +274,7 @@ impl Bvh {
                     }
                     tb.min -= grow;
                     tb.max += grow;
-                    if tb.hit(a, inv, 1.0).is_some() {
+                    if tb.hit(a, inv, 1.0).is_some() && !skip(self.patch_of[k]) {
                         return true;
                     }
                 }

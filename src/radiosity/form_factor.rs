@@ -256,7 +256,8 @@ pub fn coupling_ref(a: &PatchRef, b: &PatchRef) -> f64 {
     exact_coupling(a.poly, a.normal, b.poly, b.normal)
 }
 
-fn far_samples(sa: &[(DVec3, f64)], ni: DVec3, sb: &[(DVec3, f64)], nj: DVec3) -> f64 {
+/// `Σ w_a w_b cos_a cos_b / (π r²)` over two sets of weighted points (front sides only).
+pub fn far_samples(sa: &[(DVec3, f64)], ni: DVec3, sb: &[(DVec3, f64)], nj: DVec3) -> f64 {
     let mut sum = 0.0;
     for &(a, wa) in sa {
         for &(b, wb) in sb {

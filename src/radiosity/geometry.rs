@@ -30,6 +30,12 @@ pub struct Geometry {
     pub diameters_m: Vec<f64>,
     /// Per patch: can it block a segment between scene points?
     pub occluder: Vec<bool>,
+    /// Per patch: its object (index into the mesh's object names).
+    pub objects: Vec<u32>,
+    /// When the scene is a box room with everything inside it: the room's openings. Then
+    /// every patch's form factors must sum to 1 minus its form factor to the openings, a
+    /// target the hierarchical solver holds its couplings to.
+    pub enclosure: Option<Vec<Vec<DVec3>>>,
     /// BVH over the occluders only; `None` when the scene cannot occlude.
     pub bvh: Option<Bvh>,
     /// Size of the scene's bounding box (its diagonal), m.
@@ -86,9 +92,23 @@ impl Geometry {
             centroids,
             diameters_m,
             occluder,
+            objects: mesh.patches.iter().map(|p| p.object).collect(),
+            enclosure: None,
             bvh,
             scene_size_m,
         }
+    }
+
+    /// Declare the scene enclosed by the box `[0, size]` except for `openings`. Ignored
+    /// (no enclosure) when a patch reaches outside the box, as an OBJ sticking through a
+    /// wall would: its outer part sees the sky, not the room.
+    pub fn with_enclosure(mut self, size_m: DVec3, openings: Vec<Vec<DVec3>>) -> Self {
+        let tol = 1e-9 * self.scene_size_m.max(1e-300);
+        let inside = self.polys.iter().flatten().all(|v| {
+            v.cmpge(DVec3::splat(-tol)).all() && v.cmple(size_m + DVec3::splat(tol)).all()
+        });
+        self.enclosure = inside.then_some(openings);
+        self
     }
 
     /// Number of patches.

@@ -13,6 +13,7 @@ pub mod dump;
 pub mod form_factor;
 pub mod geometry;
 pub mod grid;
+pub mod hierarchy;
 pub mod luminaire;
 pub mod result;
 pub mod solve;

@@ -85,6 +85,8 @@ pub struct Work {
     pub visibility_rays: u64,
     /// Shots or iterations of the solver.
     pub iterations: u64,
+    /// Links of the hierarchical solver (0 for the others).
+    pub links: u64,
 }
 
 impl Work {

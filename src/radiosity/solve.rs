@@ -26,24 +26,30 @@
 
 use std::time::Instant;
 
-use rayon::prelude::*;
-
 use super::direct::Direct;
 use super::geometry::Geometry;
+use super::hierarchy::Hierarchy;
 use super::result::{EnergyBalance, LogEntry, Radiosity, Work};
 use super::stop::{Checkpoint, Progress, StopReason, StopRule};
-use super::transport::{PairWork, matrix, row};
+use super::transport::{Coupling, DenseCoupling, PairWork, matrix, row};
 
 /// Which solver to run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Solver {
-    /// Conjugate gradient when the matrix fits the budget, else progressive refinement.
+    /// Conjugate gradient on the dense matrix up to [`DENSE_MAX_PATCHES`] patches (when it
+    /// fits the budget), on the hierarchy beyond.
     Auto,
     /// Progressive refinement (Southwell shooting).
     Progressive,
-    /// Conjugate gradient on the cached matrix.
+    /// Conjugate gradient on the cached dense matrix.
     ConjugateGradient,
+    /// Conjugate gradient on the hierarchical operator (see [`super::hierarchy`]).
+    Hierarchical,
 }
+
+/// Above this many patches `Solver::Auto` solves on the hierarchy: below it the dense
+/// matrix is affordable (under a second) and exact to the kernels' own accuracy.
+pub const DENSE_MAX_PATCHES: usize = 2500;
 
 /// Solver settings.
 #[derive(Debug, Clone)]
@@ -56,6 +62,9 @@ pub struct SolveOptions {
     pub overshoot: bool,
     /// Memory for cached form factors (the dense CG matrix, or PR's row cache), bytes.
     pub matrix_budget_bytes: usize,
+    /// τ of the hierarchical solver: accepted error per link relative to the room's mean
+    /// irradiance ([`super::hierarchy::DEFAULT_TOLERANCE`]).
+    pub hierarchy_tolerance: f64,
 }
 
 impl Default for SolveOptions {
@@ -65,6 +74,7 @@ impl Default for SolveOptions {
             stop: StopRule::default_rule(),
             overshoot: true,
             matrix_budget_bytes: 1 << 30,
+            hierarchy_tolerance: super::hierarchy::DEFAULT_TOLERANCE,
         }
     }
 }
@@ -156,10 +166,12 @@ pub fn solve(
         });
     }
     let dense_bytes = n.saturating_mul(n).saturating_mul(8);
-    let use_cg = match opts.solver {
-        Solver::Auto => dense_bytes <= opts.matrix_budget_bytes,
-        Solver::Progressive => false,
-        Solver::ConjugateGradient => true,
+    let solver = match opts.solver {
+        Solver::Auto if n <= DENSE_MAX_PATCHES && dense_bytes <= opts.matrix_budget_bytes => {
+            Solver::ConjugateGradient
+        }
+        Solver::Auto => Solver::Hierarchical,
+        other => other,
     };
     let ctx = Ctx {
         geom,
@@ -170,10 +182,34 @@ pub fn solve(
         lost_direct_lm,
         rho_avg: rho_avg(geom, reflectance),
     };
-    let mut out = if use_cg {
-        conjugate_gradient(&ctx, opts, gate)
-    } else {
-        progressive(&ctx, opts, gate)
+    let mut out = match solver {
+        Solver::Progressive => progressive(&ctx, opts, gate),
+        Solver::Hierarchical => {
+            let start = Instant::now();
+            let (h, pw) = Hierarchy::new(geom, reflectance, &direct.lux, opts.hierarchy_tolerance);
+            let mut work = Work::default();
+            pair_work_into(&pw, &mut work);
+            work.links = h.links;
+            let linked_s = start.elapsed().as_secs_f64();
+            conjugate_gradient(&ctx, opts, gate, &h, work, "hierarchical", linked_s)
+        }
+        _ => {
+            let start = Instant::now();
+            let (m, pw) = matrix(geom);
+            let mut work = Work::default();
+            pair_work_into(&pw, &mut work);
+            let dense = DenseCoupling { g_m2: m, n };
+            let built_s = start.elapsed().as_secs_f64();
+            conjugate_gradient(
+                &ctx,
+                opts,
+                gate,
+                &dense,
+                work,
+                "conjugate-gradient",
+                built_s,
+            )
+        }
     };
     out.work.direct_rays = base.direct_rays;
     out.work.direct_samples = base.direct_samples;
@@ -424,35 +460,21 @@ fn progressive(ctx: &Ctx, opts: &SolveOptions, mut gate: Option<&mut dyn Checkpo
     }
 }
 
-/// `y_i = Σ_j G_ij x_j` for three channels, rows in parallel, each row summed in order.
-fn gather(m: &[f64], n: usize, x: &[[f64; 3]]) -> Vec<[f64; 3]> {
-    m.par_chunks(n.max(1))
-        .map(|row| {
-            let mut s = [0.0; 3];
-            for (g, xj) in row.iter().zip(x) {
-                if *g != 0.0 {
-                    s[0] += g * xj[0];
-                    s[1] += g * xj[1];
-                    s[2] += g * xj[2];
-                }
-            }
-            s
-        })
-        .collect()
-}
-
+/// Conjugate gradient on any symmetric coupling operator; `work` counts what building it
+/// took, `built_s` how long (the log's seconds include it).
 fn conjugate_gradient(
     ctx: &Ctx,
     opts: &SolveOptions,
     mut gate: Option<&mut dyn Checkpoint>,
+    coupling: &dyn Coupling,
+    mut work: Work,
+    name: &'static str,
+    built_s: f64,
 ) -> Radiosity {
-    let start = Instant::now();
+    let start = Instant::now() - std::time::Duration::from_secs_f64(built_s);
     let geom = ctx.geom;
     let n = geom.len();
     let area = &geom.areas_m2;
-    let (m, pw) = matrix(geom);
-    let mut work = Work::default();
-    pair_work_into(&pw, &mut work);
     let active = |i: usize, c: usize| ctx.rho[i][c] > 0.0;
     // diag(A/ρ) for active unknowns; inactive ones (ρ = 0) are pinned at B = 0.
     let diag: Vec<[f64; 3]> = (0..n)
@@ -467,7 +489,7 @@ fn conjugate_gradient(
         })
         .collect();
     let apply = |x: &[[f64; 3]]| -> Vec<[f64; 3]> {
-        let g = gather(&m, n, x);
+        let g = coupling.gather(x);
         (0..n)
             .map(|i| {
                 std::array::from_fn(|c| {
@@ -573,20 +595,24 @@ fn conjugate_gradient(
     };
     work.iterations = it;
     // The balance from the final exitance: irradiance H A = A E + G B.
-    let g = gather(&m, n, &x);
+    let g = coupling.gather(&x);
     let mut balance = EnergyBalance {
         emitted_lm: ctx.emitted_lm,
         lost_direct_lm: ctx.lost_direct_lm,
         ..Default::default()
     };
-    let col: Vec<f64> = m.par_chunks(n.max(1)).map(|row| row.iter().sum()).collect();
+    // Ĝ is symmetric, so its row sums (Ĝ applied to 1) are its column sums.
+    let col: Vec<f64> = coupling
+        .gather(&vec![[1.0; 3]; n])
+        .iter()
+        .map(|s| s[0])
+        .collect();
     for i in 0..n {
         for c in 0..3 {
             let ha = area[i] * ctx.direct_lux[i] + g[i][c];
             let rho = ctx.rho[i][c];
             balance.absorbed_lm[c] += (1.0 - rho) * ha;
             balance.unshot_lm[c] += rho * ha - x[i][c] * area[i];
-            // G is symmetric, so its row sums are its column sums.
             balance.lost_reflected_lm[c] += x[i][c] * (area[i] - col[i]);
         }
     }
@@ -598,7 +624,7 @@ fn conjugate_gradient(
         log,
         balance,
         work,
-        solver: "conjugate-gradient",
+        solver: name,
         stop_reason: reason,
     }
 }

@@ -126,3 +126,39 @@ pub fn matrix(geom: &Geometry) -> (Vec<f64>, PairWork) {
     }
     (m, work)
 }
+
+/// A coupling operator: the flux each patch receives from given exitances,
+/// `y_i = Σ_j Ĝ_ij x_j`, three channels. Symmetric, so conjugate gradient can use it.
+pub trait Coupling: Sync {
+    /// Apply the operator.
+    fn gather(&self, x: &[[f64; 3]]) -> Vec<[f64; 3]>;
+}
+
+/// The dense matrix of [`matrix`].
+#[derive(Debug, Clone)]
+pub struct DenseCoupling {
+    /// Row-major `n × n` couplings, m^2.
+    pub g_m2: Vec<f64>,
+    /// Patches.
+    pub n: usize,
+}
+
+impl Coupling for DenseCoupling {
+    /// Rows in parallel, each summed in order.
+    fn gather(&self, x: &[[f64; 3]]) -> Vec<[f64; 3]> {
+        self.g_m2
+            .par_chunks(self.n.max(1))
+            .map(|row| {
+                let mut s = [0.0; 3];
+                for (g, xj) in row.iter().zip(x) {
+                    if *g != 0.0 {
+                        s[0] += g * xj[0];
+                        s[1] += g * xj[1];
+                        s[2] += g * xj[2];
+                    }
+                }
+                s
+            })
+            .collect()
+    }
+}

@@ -99,6 +99,39 @@ impl Room {
     pub fn is_closed(&self) -> bool {
         self.open.is_empty()
     }
+
+    /// The openings as rectangles (corners in order), for the solver's closure target:
+    /// light from inside leaves only through these.
+    pub fn opening_polygons(&self) -> Vec<Vec<glam::DVec3>> {
+        let s = self.size_m;
+        self.open
+            .iter()
+            .map(|face| {
+                let (axis, high) = match face {
+                    RoomFace::WallX0 => (0, false),
+                    RoomFace::WallX1 => (0, true),
+                    RoomFace::WallY0 => (1, false),
+                    RoomFace::WallY1 => (1, true),
+                    RoomFace::Floor => (2, false),
+                    RoomFace::Ceiling => (2, true),
+                };
+                let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
+                let corner = |a: f64, b: f64| {
+                    let mut p = glam::DVec3::ZERO;
+                    p[axis] = if high { s[axis] } else { 0.0 };
+                    p[u] = a * s[u];
+                    p[v] = b * s[v];
+                    p
+                };
+                vec![
+                    corner(0.0, 0.0),
+                    corner(1.0, 0.0),
+                    corner(1.0, 1.0),
+                    corner(0.0, 1.0),
+                ]
+            })
+            .collect()
+    }
 }
 
 /// Diffuse reflectances (r, g, b), each in [0, 1).

@@ -21,11 +21,12 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
             r => r,
         };
     }
-    if let Ok(meta) = std::fs::metadata(path) {
-        if !meta.is_file() && !meta.is_dir() {
-            let mut out = std::fs::OpenOptions::new().write(true).open(path)?;
-            return out.write_all(bytes).and_then(|_| out.flush());
-        }
+    if let Ok(meta) = std::fs::metadata(path)
+        && !meta.is_file()
+        && !meta.is_dir()
+    {
+        let mut out = std::fs::OpenOptions::new().write(true).open(path)?;
+        return out.write_all(bytes).and_then(|_| out.flush());
     }
     let dir = path
         .parent()

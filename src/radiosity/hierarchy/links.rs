@@ -1,0 +1,253 @@
+//! Link refinement: which pairs of nodes exchange light, and at what level.
+//!
+//! Every pair of group roots starts as a candidate. A candidate is culled when one node
+//! lies wholly behind the other's plane; two leaves get the exact patch coupling (the same
+//! kernel and visibility as the dense matrix); otherwise the pair is *linked* at this level
+//! when both of these hold, and split (the larger node, by radius) when not:
+//!
+//! * the nodes are small against their distance: `s = (R_p + R_q) / r < S_MAX`, and neither
+//!   straddles the other's plane;
+//! * the flux the link carries, times its expected relative error, is small: with
+//!   `F_pq = G / A_p` and radiosity estimates `b` (direct exitance plus the closed-room
+//!   ambient level), `max(F_pq b_q, F_qp b_p) (s² + u) < τ H_ref`, where `u` is what the
+//!   visibility rays leave unsure (0 with no occluder near the pair; `min(v, 1 − v)` for a
+//!   pair partly shadowed, `v` being the fraction of four rays that get through; 1/5 when
+//!   all four agree, since a small occluder can slip between them) and `H_ref` the mean
+//!   irradiance of the room. This is the "BF refinement" of hierarchical
+//!   radiosity: bright, near or partly hidden transfers go down to patches, dim far ones
+//!   stay at large nodes.
+//!
+//! Each pair of patches is covered by exactly one link (refinement partitions the product
+//! of the two trees), and a link serves both directions with one coupling `G = A_p F_pq`,
+//! so the operator stays symmetric, as conjugate gradient needs.
+
+use glam::DVec3;
+
+use super::tree::{Node, Tree};
+use crate::radiosity::geometry::Geometry;
+use crate::radiosity::transport::{PairWork, pair};
+
+/// Largest `(R_p + R_q) / r` at which two nodes may be linked.
+pub const S_MAX: f64 = 0.5;
+
+/// A coupling between two nodes: `G = A_p F_pq = A_q F_qp`, occlusion included, and its
+/// first-order variation across the two nodes.
+///
+/// With the kernel `k(x, y) = cos cos / (π r²)` and `d = y − x`, `slope = Σ w_a w_b ∇_d k`
+/// over the quadrature points: moving the receiving point by `δ` changes the node
+/// coupling by `−slope·δ`, moving the sending point by `+slope·δ`. A patch inside a large
+/// receiving node thus gets the irradiance at its own position, not the node's mean, to
+/// first order; without this the error of a link falls only as `s` rather than `s²`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Link {
+    /// One node (the receiver for the sign of `slope_m`).
+    pub p: u32,
+    /// The other.
+    pub q: u32,
+    /// The coupling, m^2.
+    pub g_m2: f64,
+    /// `Σ w_a w_b ∇_d k`, m (zero between two patches: their coupling is exact).
+    pub slope_m: DVec3,
+}
+
+/// What refinement needs besides the geometry.
+pub struct Oracle<'a> {
+    /// Luminous radiosity estimate per node, lm/m^2.
+    pub b_est: &'a [f64],
+    /// The room's mean irradiance, lx.
+    pub h_ref: f64,
+    /// τ: the accepted error per link, relative to `h_ref`.
+    pub tolerance: f64,
+}
+
+enum Verdict {
+    Culled,
+    Link(f64, DVec3),
+    Split,
+}
+
+/// The links below one pair of roots, in a fixed order.
+pub fn refine(
+    geom: &Geometry,
+    tree: &Tree,
+    oracle: &Oracle,
+    p0: u32,
+    q0: u32,
+) -> (Vec<Link>, PairWork) {
+    let mut links = Vec::new();
+    let mut work = PairWork::default();
+    let mut stack = vec![(p0, q0)];
+    while let Some((p, q)) = stack.pop() {
+        let (np, nq) = (&tree.nodes[p as usize], &tree.nodes[q as usize]);
+        if np.is_leaf() && nq.is_leaf() {
+            let (a, b) = (tree.patch_of_leaf(p), tree.patch_of_leaf(q));
+            if let Some(g) = pair(geom, a, b, &mut work)
+                && g > 0.0
+            {
+                links.push(Link {
+                    p,
+                    q,
+                    g_m2: g,
+                    slope_m: DVec3::ZERO,
+                });
+            }
+            continue;
+        }
+        match assess(geom, tree, oracle, p, q, &mut work) {
+            Verdict::Culled => work.culled += 1,
+            Verdict::Link(g, slope) => {
+                if g > 0.0 {
+                    links.push(Link {
+                        p,
+                        q,
+                        g_m2: g,
+                        slope_m: slope,
+                    });
+                }
+            }
+            Verdict::Split => {
+                let split_p = !np.is_leaf() && (nq.is_leaf() || np.radius_m >= nq.radius_m);
+                let (keep, [c0, c1]) = if split_p {
+                    (q, np.children)
+                } else {
+                    (p, nq.children)
+                };
+                // Pushed second-first, so the first child is refined first.
+                if split_p {
+                    stack.push((c1, keep));
+                    stack.push((c0, keep));
+                } else {
+                    stack.push((keep, c1));
+                    stack.push((keep, c0));
+                }
+            }
+        }
+    }
+    (links, work)
+}
+
+/// Signs of `n·(v − c)` over the corners of `node` (its patch's polygon for a leaf, its
+/// bounding box otherwise): (any clearly in front, any clearly behind).
+fn sides(geom: &Geometry, tree: &Tree, plane: &Node, k: u32) -> (bool, bool) {
+    let node = &tree.nodes[k as usize];
+    let eps = 1e-12 * geom.scene_size_m.max(1e-300);
+    let (c, n) = (plane.centroid, plane.normal);
+    let mut front = false;
+    let mut back = false;
+    let mut see = |v: DVec3| {
+        let d = n.dot(v - c);
+        front |= d > eps;
+        back |= d < -eps;
+    };
+    if node.is_leaf() {
+        for v in &geom.polys[tree.patch_of_leaf(k)] {
+            see(*v);
+        }
+    } else {
+        for v in node.box_corners() {
+            see(v);
+        }
+    }
+    (front, back)
+}
+
+fn assess(
+    geom: &Geometry,
+    tree: &Tree,
+    oracle: &Oracle,
+    p: u32,
+    q: u32,
+    work: &mut PairWork,
+) -> Verdict {
+    let (np, nq) = (&tree.nodes[p as usize], &tree.nodes[q as usize]);
+    let (q_front, q_back) = sides(geom, tree, np, q);
+    let (p_front, p_back) = sides(geom, tree, nq, p);
+    if !q_front || !p_front {
+        return Verdict::Culled;
+    }
+    let d = nq.centroid - np.centroid;
+    let r = d.length();
+    let s = (np.radius_m + nq.radius_m) / r;
+    // `s` is NaN for coincident centroids: that too must split.
+    if q_back || p_back || s.is_nan() || s >= S_MAX {
+        return Verdict::Split;
+    }
+    work.pairs += 1;
+    let (g, slope) = node_kernel(tree.points_of(p), np.normal, tree.points_of(q), nq.normal);
+    let carried =
+        (g / np.area_m2 * oracle.b_est[q as usize]).max(g / nq.area_m2 * oracle.b_est[p as usize]);
+    let budget = oracle.tolerance * oracle.h_ref;
+    if carried * s * s >= budget {
+        return Verdict::Split;
+    }
+    let (v, rays) = visibility(geom, tree, p, q);
+    if rays > 0 {
+        work.visibility_tested += 1;
+        work.rays += rays;
+    }
+    // What the rays cannot tell: a partly hidden pair's share of shadow, and for a pair
+    // whose rays all agreed although an occluder is near, the 1/(n + 1) that n agreeing
+    // rays leave open (a small occluder between two large nodes slips between four rays).
+    let unsure = if rays == 0 {
+        0.0
+    } else if v > 0.0 && v < 1.0 {
+        v.min(1.0 - v)
+    } else {
+        1.0 / (rays as f64 + 1.0)
+    };
+    if carried * (s * s + unsure) >= budget {
+        return Verdict::Split;
+    }
+    Verdict::Link(g * v, slope * v)
+}
+
+/// `Σ w_a w_b k(y_b − x_a)` and `Σ w_a w_b ∇_d k` over two point sets, front sides only.
+fn node_kernel(sa: &[(DVec3, f64)], na: DVec3, sb: &[(DVec3, f64)], nb: DVec3) -> (f64, DVec3) {
+    let mut g = 0.0;
+    let mut slope = DVec3::ZERO;
+    for &(a, wa) in sa {
+        for &(b, wb) in sb {
+            let d = b - a;
+            let r2 = d.length_squared();
+            let (u, w) = (na.dot(d), -nb.dot(d));
+            if u > 0.0 && w > 0.0 {
+                let inv = 1.0 / (r2 * r2);
+                let ww = wa * wb;
+                g += ww * u * w * inv;
+                slope += (na * w - nb * u - d * (4.0 * u * w / r2)) * (ww * inv);
+            }
+        }
+    }
+    (g / std::f64::consts::PI, slope / std::f64::consts::PI)
+}
+
+/// Fraction of four rays between the nodes' quadrature points that get through, and the
+/// rays cast (none when no occluder comes near the pair). Both nodes' whole groups are
+/// skipped: a segment that leaves a plane cannot cross it again.
+fn visibility(geom: &Geometry, tree: &Tree, p: u32, q: u32) -> (f64, u64) {
+    let Some(bvh) = &geom.bvh else {
+        return (1.0, 0);
+    };
+    let (np, nq) = (&tree.nodes[p as usize], &tree.nodes[q as usize]);
+    let (gp, gq) = (np.group, nq.group);
+    let skip = |patch: u32| {
+        let g = tree.group_of[patch as usize];
+        g == gp || g == gq
+    };
+    let reach = np.radius_m.max(nq.radius_m);
+    if !bvh.near_segment_except(np.centroid, nq.centroid, reach, &skip) {
+        return (1.0, 0);
+    }
+    let (a, b) = (tree.points_of(p), tree.points_of(q));
+    let n = a.len().max(b.len()).min(4);
+    let mut open = 0;
+    for k in 0..n {
+        // Crosswise, so the rays fan over the pair's volume.
+        let from = a[k % a.len()].0;
+        let to = b[(k * 3 + 1) % b.len()].0;
+        if !bvh.occluded_except(from, to, &skip) {
+            open += 1;
+        }
+    }
+    (open as f64 / n as f64, n as u64)
+}
