@@ -32,8 +32,8 @@ pub struct Args {
     /// progressive refinement, every iteration for conjugate gradient).
     #[arg(long, value_name = "K")]
     pub every: Option<usize>,
-    /// Solver: auto (conjugate gradient when its matrix fits in memory), progressive or
-    /// conjugate-gradient (default: the scene's `[solve] solver`, else auto).
+    /// Solver: auto (dense conjugate gradient up to 2,500 patches, hierarchical beyond),
+    /// cg, hierarchical or progressive (default: the scene's `[solve] solver`, else auto).
     #[arg(long, value_name = "NAME")]
     pub solver: Option<String>,
     /// The view to render (a `[[view]]` name; default the first).

@@ -49,7 +49,8 @@ pub struct Args {
     /// Stop rule, e.g. `error:1%,seconds:10` (see the README).
     #[arg(long)]
     pub stop: Option<String>,
-    /// `auto` (default), `progressive` or `cg`.
+    /// `auto` (default: dense `cg` up to 2,500 patches, `hierarchical` beyond), `cg`,
+    /// `hierarchical` or `progressive`.
     #[arg(long)]
     pub solver: Option<String>,
     /// Write the stage dumps into this folder.

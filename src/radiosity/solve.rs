@@ -11,10 +11,15 @@
 //!   preconditioned, all three channels in lockstep, on the cached dense matrix. It
 //!   converges in about ten iterations at any ρ up to 0.999.
 //!
-//! `Solver::Auto` takes conjugate gradient whenever the dense matrix fits the memory budget
-//! (the rows then cost the same as progressive refinement's, and stiff rooms converge in a
-//! handful of iterations rather than thousands of sweeps) and progressive refinement with
-//! overshooting otherwise.
+//! * **Hierarchical**: the same conjugate gradient on the operator of
+//!   [`super::hierarchy`], whose link count grows about linearly with n instead of the
+//!   dense matrix's n².
+//!
+//! `Solver::Auto` takes the dense conjugate gradient up to [`DENSE_MAX_PATCHES`] (where it
+//! fits the memory budget; stiff rooms converge in a handful of iterations rather than
+//! thousands of sweeps, and the matrix is exact to its kernels) and the hierarchical one
+//! beyond. Progressive refinement is there to be asked for: it needs O(n) memory and its
+//! shots make the gate's checkpoints fine-grained.
 //!
 //! Error estimate (the `error:` stop rule): for shooting, unshot flux U is already part of
 //! the exitance and will still add `U ρ/(1−ρ)`; for CG the residual flux is not yet in the
