@@ -6,6 +6,7 @@ mod fit;
 mod formats_gonio;
 mod formats_ies;
 mod formats_ldt;
+mod mesh;
 mod photometry;
 mod plot;
 mod radiosity;

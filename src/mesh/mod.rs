@@ -43,6 +43,17 @@ pub struct Patch {
     pub object: u32,
 }
 
+/// A T-vertex: [`Mesh::hanging_vertices`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct HangingVertex {
+    /// The vertex lying inside the edge.
+    pub vertex: u32,
+    /// The patch whose edge it lies in.
+    pub patch: u32,
+    /// Which edge: from corner `edge` to corner `edge + 1` (cyclic).
+    pub edge: u8,
+}
+
 /// The patches of a scene.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Mesh {
@@ -109,6 +120,101 @@ impl Mesh {
             .zip(&weight)
             .map(|(s, w)| if *w > 0.0 { s / w } else { 0.0 })
             .collect()
+    }
+
+    /// Vertices that lie strictly inside an edge of another patch of the same surface
+    /// (same object, normals within 1e-9, on the edge's line to 1e-9 of its length) without
+    /// being one of its ends: T-vertices, where a Gouraud renderer's vertex values on the two
+    /// sides of the edge disagree and shading shows a seam. A conforming mesh has none.
+    /// Surfaces of different objects or orientations may meet anywhere (radiosity is
+    /// discontinuous there, and the renderer does not smooth across them). Sorted by patch,
+    /// edge, vertex.
+    pub fn hanging_vertices(&self) -> Vec<HangingVertex> {
+        let by_vertex = self.vertex_patches();
+        let mut out = Vec::new();
+        for (obj, _) in self.objects.iter().enumerate() {
+            let mine: Vec<usize> = (0..self.patches.len())
+                .filter(|&i| self.patches[i].object == obj as u32)
+                .collect();
+            // A uniform grid of cells as large as the object's longest edge: an edge's box
+            // then meets at most 2 x 2 x 2 cells.
+            let mut cell_m: f64 = 0.0;
+            for &i in &mine {
+                let c = self.corners(i);
+                for j in 0..c.len() {
+                    cell_m = cell_m.max((c[(j + 1) % c.len()] - c[j]).length());
+                }
+            }
+            if !(cell_m > 0.0 && cell_m.is_finite()) {
+                continue;
+            }
+            let cell = |p: DVec3| -> [i64; 3] {
+                let q = (p / cell_m).floor();
+                [q.x as i64, q.y as i64, q.z as i64]
+            };
+            let mut grid: std::collections::BTreeMap<[i64; 3], Vec<u32>> = Default::default();
+            let mut seen = std::collections::BTreeSet::new();
+            for &i in &mine {
+                for &c in &self.patches[i].corners {
+                    if seen.insert(c) {
+                        grid.entry(cell(self.vertices[c as usize]))
+                            .or_default()
+                            .push(c);
+                    }
+                }
+            }
+            for &i in &mine {
+                let p = &self.patches[i];
+                let k = p.corners.len();
+                for e in 0..k {
+                    let (ia, ib) = (p.corners[e], p.corners[(e + 1) % k]);
+                    let (a, b) = (self.vertices[ia as usize], self.vertices[ib as usize]);
+                    let d = b - a;
+                    let len2 = d.length_squared();
+                    if len2.is_nan() || len2 <= 0.0 {
+                        continue;
+                    }
+                    let tol = 1e-9 * len2.sqrt()
+                        + 8.0 * f64::EPSILON * a.abs().max(b.abs()).max_element();
+                    let (lo, hi) = (cell(a.min(b)), cell(a.max(b)));
+                    let mut found = Vec::new();
+                    for x in lo[0]..=hi[0] {
+                        for y in lo[1]..=hi[1] {
+                            for z in lo[2]..=hi[2] {
+                                for &v in grid.get(&[x, y, z]).into_iter().flatten() {
+                                    if v == ia || v == ib {
+                                        continue;
+                                    }
+                                    let q = self.vertices[v as usize];
+                                    let t = (q - a).dot(d) / len2;
+                                    if !(t > 1e-9 && t < 1.0 - 1e-9) {
+                                        continue;
+                                    }
+                                    if (a + d * t - q).length() > tol {
+                                        continue;
+                                    }
+                                    let same_surface = by_vertex[v as usize].iter().any(|&o| {
+                                        let o = &self.patches[o as usize];
+                                        o.object == p.object && o.normal.dot(p.normal) > 1.0 - 1e-9
+                                    });
+                                    if same_surface {
+                                        found.push(v);
+                                    }
+                                }
+                            }
+                        }
+                    }
+                    found.sort_unstable();
+                    out.extend(found.into_iter().map(|vertex| HangingVertex {
+                        vertex,
+                        patch: i as u32,
+                        edge: e as u8,
+                    }));
+                }
+            }
+        }
+        out.sort_by_key(|h| (h.patch, h.edge, h.vertex));
+        out
     }
 
     /// Check the invariants later stages rely on: 3 or 4 corners, indices in range, a unit

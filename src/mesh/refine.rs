@@ -9,10 +9,37 @@
 //! eye or the grid can tell. Defaults (from `[mesh]`): threshold 0.5 (the 1.5x neighbour
 //! ratio AGi32 uses), min size patch_size / 8, 3 levels, floor fraction 0.01.
 //!
-//! Edge midpoints are shared between the two patches of an edge that both split, so
-//! vertices stay shared; where only one side splits the midpoint is a T-vertex on the
-//! unsplit neighbour's edge (the surface stays closed; a Gouraud renderer shows at most a
-//! small seam there).
+//! **The refined mesh is conforming** (no T-vertices), as radiosity meshers make it: edge
+//! midpoints are shared between the two patches of an edge, and where only one side split,
+//! the unsplit neighbour is cut so that the midpoint becomes one of its corners. Two passes
+//! after the splitting levels:
+//!
+//! 1. *Balance* (2:1): a patch with an edge whose midpoint is itself split (a neighbour two
+//!    levels finer) is split too, until every edge carries at most one hanging midpoint.
+//! 2. *Conform*: each patch with hanging midpoints is replaced by a fixed template of
+//!    pieces that have them as corners. A quad with one midpoint becomes three triangles
+//!    (a fan from it); with two on opposite edges, two quads; with two on adjacent edges, the
+//!    corner triangle between them, a quad and a triangle; with three, a quad and three
+//!    triangles; with four, the usual four quads. A triangle with one becomes two, with two a
+//!    triangle and a trapezoid, with three the usual four. Every piece is cut from a planar
+//!    convex patch along chords between its boundary points, so it is planar, strictly
+//!    convex and of positive area, and the pieces tile the patch exactly (area per object
+//!    kept to rounding).
+//!
+//! Why conforming rather than keeping the T-vertices and interpolating their values: the
+//! renderer (`render::shade`) gathers one value per vertex from the patches that share it
+//! and Gouraud-interpolates along each patch's own corners. At a T-vertex the fine side
+//! interpolates through the midpoint's own value while the coarse side interpolates its end
+//! values, so the two sides of the edge disagree (a crack in shading), and pinning the
+//! midpoint to the edge's interpolation would throw away the finer solution exactly where
+//! refinement put it. A conforming mesh makes the shading continuous with no special case
+//! in the renderer, keeps [`Mesh::validate`]'s invariants, and [`Mesh::hanging_vertices`]
+//! checks it.
+//!
+//! The patch budget ([`RefineRule::max_patches`]) covers the final, conforming mesh: if the
+//! balance and conform passes push the count over it, refinement is redone with a budget
+//! lowered by the excess (illuminance values are cached by position, so a redo costs only
+//! the bookkeeping), and if that does not converge the coarse mesh is returned.
 
 use std::collections::HashMap;
 
@@ -59,10 +86,14 @@ impl Default for RefineRule {
 /// What refinement did.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct RefineReport {
-    /// Calls of the illuminance function.
+    /// Calls of the illuminance function (one per distinct point and normal).
     pub evaluations: usize,
     /// Patches split at each level.
     pub splits_per_level: Vec<usize>,
+    /// Patches split to balance the mesh (no edge two levels finer on one side).
+    pub balance_splits: usize,
+    /// Patches replaced by a template so that their neighbours' midpoints become corners.
+    pub conformed: usize,
     /// Splitting stopped early at [`RefineRule::max_patches`].
     pub truncated: bool,
 }
@@ -81,52 +112,103 @@ pub fn refine_oriented(
     refine_with_report(mesh, illuminance, rule).0
 }
 
+/// Illuminance values by (position, normal) bits: a vertex is shared only within one
+/// surface, but a hand-built mesh may share it across normals; keyed by position so that a
+/// redo under a lower budget (new vertex numbering) asks for nothing twice.
+type Cache = HashMap<([u64; 3], [u64; 3]), f64>;
+
+fn bits(v: DVec3) -> [u64; 3] {
+    [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()]
+}
+
 /// [`refine_oriented`], also saying how much work it did.
 pub fn refine_with_report(
     mesh: &Mesh,
     illuminance: &dyn Fn(DVec3, DVec3) -> f64,
     rule: &RefineRule,
 ) -> (Mesh, RefineReport) {
+    if rule.max_depth == 0 || mesh.patches.is_empty() {
+        return (mesh.clone(), RefineReport::default());
+    }
+    let mut memo = Memo {
+        f: illuminance,
+        cache: Cache::new(),
+        evaluations: 0,
+    };
+    let mut budget = rule.max_patches;
+    let mut redone = false;
+    // Each redo lowers the splitting budget by the excess; a handful is plenty (the excess
+    // shrinks with the budget), and the coarse mesh is always within it or already over.
+    for _ in 0..16 {
+        let (m, mut report) = refine_once(mesh, &mut memo, rule, budget);
+        if m.patches.len() <= rule.max_patches {
+            report.truncated |= redone;
+            report.evaluations = memo.evaluations;
+            return (m, report);
+        }
+        redone = true;
+        let excess = m.patches.len() - rule.max_patches;
+        budget = budget.saturating_sub(excess.max(1));
+        if budget <= mesh.patches.len() {
+            break;
+        }
+    }
+    let report = RefineReport {
+        evaluations: memo.evaluations,
+        truncated: true,
+        ..RefineReport::default()
+    };
+    (mesh.clone(), report)
+}
+
+/// The illuminance function with its cache.
+struct Memo<'a> {
+    f: &'a dyn Fn(DVec3, DVec3) -> f64,
+    cache: Cache,
+    evaluations: usize,
+}
+
+impl Memo<'_> {
+    fn at(&mut self, p: DVec3, n: DVec3) -> f64 {
+        let f = self.f;
+        let evaluations = &mut self.evaluations;
+        *self.cache.entry((bits(p), bits(n))).or_insert_with(|| {
+            *evaluations += 1;
+            f(p, n)
+        })
+    }
+}
+
+/// One refinement under a splitting budget: the levels, then balance and conform.
+fn refine_once(
+    mesh: &Mesh,
+    e: &mut Memo,
+    rule: &RefineRule,
+    budget: usize,
+) -> (Mesh, RefineReport) {
     let mut report = RefineReport::default();
     let mut m = mesh.clone();
-    if rule.max_depth == 0 || m.patches.is_empty() {
-        return (m, report);
-    }
-    // E at (vertex, normal): a vertex is shared only within one surface, but a hand-built
-    // mesh may share it across normals.
-    let mut cache: HashMap<(u32, [u64; 3]), f64> = HashMap::new();
-    let key = |v: u32, n: DVec3| (v, [n.x.to_bits(), n.y.to_bits(), n.z.to_bits()]);
-    let mut evals = 0usize;
-    let mut at =
-        |v: u32, n: DVec3, verts: &[DVec3], cache: &mut HashMap<(u32, [u64; 3]), f64>| -> f64 {
-            *cache.entry(key(v, n)).or_insert_with(|| {
-                evals += 1;
-                illuminance(verts[v as usize], n)
-            })
-        };
-
     let mut e_max: f64 = 0.0;
     for p in &m.patches {
         for &c in &p.corners {
-            let e = at(c, p.normal, &m.vertices, &mut cache);
-            if e.is_finite() {
-                e_max = e_max.max(e);
+            let v = e.at(m.vertices[c as usize], p.normal);
+            if v.is_finite() {
+                e_max = e_max.max(v);
             }
         }
     }
     let floor = rule.floor_fraction * e_max;
 
     let mut active = vec![true; m.patches.len()];
-    let mut mids: HashMap<(u32, u32), u32> = HashMap::new();
-    let mut centre_evals = 0usize;
+    let mut mids: Mids = HashMap::new();
+    let mut total = m.patches.len();
     for _level in 0..rule.max_depth {
         let patches = std::mem::take(&mut m.patches);
         let mut next = Vec::with_capacity(patches.len());
         let mut next_active = Vec::with_capacity(patches.len());
         let mut splits = 0usize;
-        let mut total = patches.len();
         for (p, act) in patches.into_iter().zip(active) {
-            let room = total + 3 <= rule.max_patches;
+            let room = total + 3 <= budget;
             if act && !room {
                 report.truncated = true;
             }
@@ -139,13 +221,8 @@ pub fn refine_with_report(
                 if longest < 2.0 * rule.min_size_m {
                     false
                 } else {
-                    let mut es: Vec<f64> = p
-                        .corners
-                        .iter()
-                        .map(|&c| at(c, p.normal, &m.vertices, &mut cache))
-                        .collect();
-                    centre_evals += 1;
-                    es.push(illuminance(p.centroid, p.normal));
+                    let mut es: Vec<f64> = pts.iter().map(|&q| e.at(q, p.normal)).collect();
+                    es.push(e.at(p.centroid, p.normal));
                     let lo = es.iter().copied().fold(f64::INFINITY, f64::min);
                     let hi = es.iter().copied().fold(f64::NEG_INFINITY, f64::max);
                     let mean = es.iter().sum::<f64>() / es.len() as f64;
@@ -172,16 +249,181 @@ pub fn refine_with_report(
             break;
         }
     }
-    report.evaluations = evals + centre_evals;
+    if mids.is_empty() {
+        return (m, report);
+    }
+
+    // Balance: split patches next to a neighbour two or more levels finer.
+    loop {
+        let patches = std::mem::take(&mut m.patches);
+        let mut next = Vec::with_capacity(patches.len());
+        let mut changed = false;
+        for p in patches {
+            if total + 3 <= budget && unbalanced(&p, &mids) {
+                changed = true;
+                total += 3;
+                report.balance_splits += 1;
+                next.extend(split_patch(&mut m.vertices, &mut mids, &p));
+            } else {
+                next.push(p);
+            }
+        }
+        m.patches = next;
+        if !changed {
+            break;
+        }
+    }
+
+    // Conform: every hanging midpoint becomes a corner of the patch it hangs on.
+    let patches = std::mem::take(&mut m.patches);
+    let mut next = Vec::with_capacity(patches.len());
+    for p in patches {
+        let pieces = conform(&mut m.vertices, &mut mids, &p);
+        if pieces.len() > 1 {
+            report.conformed += 1;
+        }
+        next.extend(pieces);
+    }
+    m.patches = next;
     (m, report)
 }
 
+/// Edge midpoints made so far: (lower vertex, higher vertex) -> midpoint vertex.
+type Mids = HashMap<(u32, u32), u32>;
+
+fn mid_of(mids: &Mids, a: u32, b: u32) -> Option<u32> {
+    mids.get(&(a.min(b), a.max(b))).copied()
+}
+
+/// Whether an edge of `p` has a midpoint whose half-edges are split again.
+fn unbalanced(p: &Patch, mids: &Mids) -> bool {
+    let c = &p.corners;
+    let k = c.len();
+    (0..k).any(|e| {
+        let (a, b) = (c[e], c[(e + 1) % k]);
+        mid_of(mids, a, b)
+            .is_some_and(|m| mid_of(mids, a, m).is_some() || mid_of(mids, m, b).is_some())
+    })
+}
+
+/// `p` cut so that the midpoints hanging on its edges are corners (the templates in the
+/// module documentation); `p` itself when none hangs.
+fn conform(verts: &mut Vec<DVec3>, mids: &mut Mids, p: &Patch) -> Vec<Patch> {
+    let c = &p.corners;
+    let k = c.len();
+    let m: Vec<Option<u32>> = (0..k).map(|e| mid_of(mids, c[e], c[(e + 1) % k])).collect();
+    let h = m.iter().filter(|x| x.is_some()).count();
+    if h == 0 {
+        return vec![p.clone()];
+    }
+    if unbalanced(p, mids) {
+        // Only when balancing ran out of budget: a fan from the centroid over every point
+        // on the boundary (a convex polygon's interior point sees each segment).
+        let mut ring = Vec::new();
+        for e in 0..k {
+            boundary(mids, c[e], c[(e + 1) % k], &mut ring);
+        }
+        verts.push(p.centroid);
+        let ctr = verts.len() as u32 - 1;
+        let n = ring.len();
+        let pieces = (0..n)
+            .map(|i| vec![ctr, ring[i], ring[(i + 1) % n]])
+            .collect();
+        return make(verts, p, pieces);
+    }
+    if h == k {
+        return split_patch(verts, mids, p);
+    }
+    let cc = |i: usize| c[i % k];
+    let mm = |i: usize| m[i % k].expect("template edges carry midpoints");
+    let has = |i: usize| m[i % k].is_some();
+    let pieces: Vec<Vec<u32>> = match (k, h) {
+        (3, 1) => {
+            let e = (0..3).find(|&i| has(i)).unwrap_or(0);
+            vec![
+                vec![mm(e), cc(e + 1), cc(e + 2)],
+                vec![mm(e), cc(e + 2), cc(e)],
+            ]
+        }
+        (3, _) => {
+            // Two: the edge without, j; the hanging ones follow it.
+            let j = (0..3).find(|&i| !has(i)).unwrap_or(0);
+            let e = j + 1;
+            vec![
+                vec![mm(e), cc(e + 1), mm(e + 1)],
+                vec![cc(e), mm(e), mm(e + 1), cc(e + 2)],
+            ]
+        }
+        (_, 1) => {
+            let e = (0..4).find(|&i| has(i)).unwrap_or(0);
+            vec![
+                vec![mm(e), cc(e + 1), cc(e + 2)],
+                vec![mm(e), cc(e + 2), cc(e + 3)],
+                vec![mm(e), cc(e + 3), cc(e)],
+            ]
+        }
+        (_, 2) if has(0) == has(2) => {
+            let e = if has(0) { 0 } else { 1 };
+            vec![
+                vec![cc(e), mm(e), mm(e + 2), cc(e + 3)],
+                vec![mm(e), cc(e + 1), cc(e + 2), mm(e + 2)],
+            ]
+        }
+        (_, 2) => {
+            let e = (0..4).find(|&i| has(i) && has(i + 1)).unwrap_or(0);
+            vec![
+                vec![mm(e), cc(e + 1), mm(e + 1)],
+                vec![cc(e), mm(e), mm(e + 1), cc(e + 3)],
+                vec![mm(e + 1), cc(e + 2), cc(e + 3)],
+            ]
+        }
+        _ => {
+            // Three: the edge without, j; the hanging ones a, b, c follow it.
+            let j = (0..4).find(|&i| !has(i)).unwrap_or(0);
+            let (a, b, cx) = (j + 1, j + 2, j + 3);
+            vec![
+                vec![cc(a), mm(a), mm(cx), cc(j)],
+                vec![mm(b), cc(b + 1), mm(cx)],
+                vec![mm(b), mm(cx), mm(a)],
+                vec![mm(b), mm(a), cc(a + 1)],
+            ]
+        }
+    };
+    make(verts, p, pieces)
+}
+
+/// The points from `a` (included) towards `b` (excluded) along the edge, midpoints of
+/// midpoints included, in order.
+fn boundary(mids: &Mids, a: u32, b: u32, out: &mut Vec<u32>) {
+    match mid_of(mids, a, b) {
+        Some(m) => {
+            boundary(mids, a, m, out);
+            boundary(mids, m, b, out);
+        }
+        None => out.push(a),
+    }
+}
+
+/// Patches on `corners` lists that inherit everything but their geometry from `p`.
+fn make(verts: &[DVec3], p: &Patch, pieces: Vec<Vec<u32>>) -> Vec<Patch> {
+    pieces
+        .into_iter()
+        .map(|corners| {
+            let pts: Vec<DVec3> = corners.iter().map(|&i| verts[i as usize]).collect();
+            Patch {
+                area_m2: area_normal(&pts).0,
+                centroid: centroid(&pts),
+                corners,
+                normal: p.normal,
+                reflectance: p.reflectance,
+                object: p.object,
+            }
+        })
+        .collect()
+}
+
 /// The four children of a patch, sharing edge midpoints through `mids`.
-fn split_patch(
-    verts: &mut Vec<DVec3>,
-    mids: &mut HashMap<(u32, u32), u32>,
-    p: &Patch,
-) -> Vec<Patch> {
+fn split_patch(verts: &mut Vec<DVec3>, mids: &mut Mids, p: &Patch) -> Vec<Patch> {
     let mut mid = |a: u32, b: u32| -> u32 {
         let k = (a.min(b), a.max(b));
         *mids.entry(k).or_insert_with(|| {
@@ -215,17 +457,5 @@ fn split_patch(
             vec![m30, ctr, m23, c[3]],
         ]
     };
-    kids.into_iter()
-        .map(|corners| {
-            let pts: Vec<DVec3> = corners.iter().map(|&i| verts[i as usize]).collect();
-            Patch {
-                area_m2: area_normal(&pts).0,
-                centroid: centroid(&pts),
-                corners,
-                normal: p.normal,
-                reflectance: p.reflectance,
-                object: p.object,
-            }
-        })
-        .collect()
+    make(verts, p, kids)
 }
