@@ -203,3 +203,160 @@ fn conforming_refinement_keeps_the_patch_budget() {
         assert!(close(r.total_area_m2(), 6.0, 1e-13));
     }
 }
+
+// ---- furniture: only exposed area is meshed ----
+
+/// The analytic exposed area of the default table (scene docs: 1.2 x 0.8 m top, 0.03 m
+/// thick, at 0.75 m, four 0.05 m legs inset 0.05 m) standing on the floor: the top's upper
+/// face, its underside less the four leg footprints, its four edges, and the legs' sides.
+fn table_exposed_m2() -> f64 {
+    let (w, d, t, h, l) = (1.2, 0.8, 0.03, 0.75, 0.05);
+    w * d + (w * d - 4.0 * l * l) + 2.0 * (w + d) * t + 4.0 * 4.0 * l * (h - t)
+}
+
+/// The default chair (0.45 m square seat, 0.04 m thick, at 0.45 m; four 0.04 m legs at its
+/// corners; a 0.04 m backrest on the +y edge up to 0.85 m) on the floor: the seat's top less
+/// the backrest's footprint, its underside less the legs', its edges, the legs' sides and
+/// the backrest's two faces, two ends and top.
+fn chair_exposed_m2() -> f64 {
+    let (w, sh, st, l, bh, bt) = (0.45, 0.45, 0.04, 0.04, 0.85, 0.04);
+    (w * w - w * bt)
+        + (w * w - 4.0 * l * l)
+        + 4.0 * w * st
+        + 4.0 * 4.0 * l * (sh - st)
+        + 2.0 * w * (bh - sh)
+        + 2.0 * bt * (bh - sh)
+        + w * bt
+}
+
+/// The boxes of the default table and chair in world coordinates, for placement `at`
+/// without rotation.
+fn table_boxes(at: DVec3) -> Vec<(DVec3, DVec3)> {
+    let mut out = vec![(DVec3::new(-0.6, -0.4, 0.72), DVec3::new(0.6, 0.4, 0.75))];
+    for (x, y) in [(-0.55, -0.35), (0.5, -0.35), (0.5, 0.3), (-0.55, 0.3)] {
+        out.push((DVec3::new(x, y, 0.0), DVec3::new(x + 0.05, y + 0.05, 0.72)));
+    }
+    out.into_iter().map(|(a, b)| (a + at, b + at)).collect()
+}
+
+fn chair_boxes(at: DVec3) -> Vec<(DVec3, DVec3)> {
+    let mut out = vec![(
+        DVec3::new(-0.225, -0.225, 0.41),
+        DVec3::new(0.225, 0.225, 0.45),
+    )];
+    for (x, y) in [
+        (-0.225, -0.225),
+        (0.185, -0.225),
+        (0.185, 0.185),
+        (-0.225, 0.185),
+    ] {
+        out.push((DVec3::new(x, y, 0.0), DVec3::new(x + 0.04, y + 0.04, 0.41)));
+    }
+    out.push((
+        DVec3::new(-0.225, 0.185, 0.45),
+        DVec3::new(0.225, 0.225, 0.85),
+    ));
+    out.into_iter().map(|(a, b)| (a + at, b + at)).collect()
+}
+
+/// No patch of `object` looks into solid: points just in front of its centroid and of an
+/// 8 x 8 lattice over it (so a patch partly over a 0.05 m footprint is caught too) are
+/// inside none of the piece's boxes.
+fn assert_no_patch_faces_into(m: &Mesh, object: &str, boxes: &[(DVec3, DVec3)]) {
+    let id = m.objects.iter().position(|o| o == object).unwrap() as u32;
+    let mut n = 0;
+    for (i, p) in m.patches.iter().enumerate() {
+        if p.object != id {
+            continue;
+        }
+        n += 1;
+        let c = m.corners(i);
+        let mut samples = vec![p.centroid];
+        for u in 0..8 {
+            for v in 0..8 {
+                let (s, t) = ((u as f64 + 0.5) / 8.0, (v as f64 + 0.5) / 8.0);
+                if c.len() == 4 {
+                    samples.push(
+                        c[0] * ((1.0 - s) * (1.0 - t))
+                            + c[1] * (s * (1.0 - t))
+                            + c[2] * (s * t)
+                            + c[3] * ((1.0 - s) * t),
+                    );
+                } else if s + t < 1.0 {
+                    samples.push(c[0] + (c[1] - c[0]) * s + (c[2] - c[0]) * t);
+                }
+            }
+        }
+        for q in samples {
+            let q = q + 1e-6 * p.normal;
+            for (lo, hi) in boxes {
+                assert!(
+                    !(q.cmpgt(*lo).all() && q.cmplt(*hi).all()),
+                    "{object} patch {i} at {:?} faces into the box {lo:?}..{hi:?}",
+                    p.centroid
+                );
+            }
+        }
+    }
+    assert!(n > 0);
+}
+
+#[test]
+fn furniture_meshes_only_exposed_area() {
+    let (s, coarse, fine) = table_chair();
+    let (_, report) = mesh::build_with_report(&s).unwrap();
+    for m in [&coarse, &fine] {
+        m.validate().unwrap();
+        let t = m.object_area_m2("table");
+        assert!(
+            close(t, table_exposed_m2(), 1e-9),
+            "{t} vs {}",
+            table_exposed_m2()
+        );
+        let c = m.object_area_m2("chair");
+        assert!(
+            close(c, chair_exposed_m2(), 1e-9),
+            "{c} vs {}",
+            chair_exposed_m2()
+        );
+        // The scene: table at (2, 2.5), chair at (2, 3.3), neither rotated.
+        assert_no_patch_faces_into(m, "table", &table_boxes(DVec3::new(2.0, 2.5, 0.0)));
+        assert_no_patch_faces_into(m, "chair", &chair_boxes(DVec3::new(2.0, 3.3, 0.0)));
+    }
+    // Entirely hidden: 8 leg ends of the table; 8 of the chair and its backrest's bottom.
+    // Partly: the table's underside, the seat's underside and top.
+    assert_eq!(report.hidden_faces, 17);
+    assert_eq!(report.partly_hidden_faces, 3);
+    let hidden = 12.0 * 0.05 * 0.05 + 12.0 * 0.04 * 0.04 + 2.0 * 0.45 * 0.04;
+    assert!(
+        close(report.hidden_area_m2, hidden, 1e-9),
+        "{}",
+        report.hidden_area_m2
+    );
+    // The chair's coplanar faces (seat edge and leg sides, backrest ends) are one surface
+    // each: no T-vertex where they meet.
+    assert!(coarse.hanging_vertices().is_empty());
+}
+
+#[test]
+fn covered_footprints_are_cut_at_any_placement() {
+    // Rotated, scaled and with the legs flush with the edges: still only the exposed area,
+    // scaled by the product of the in-plane scales of each face.
+    let s = Scene::from_str(
+        "[room]\nsize = [6, 6, 3]\n[[object]]\nbuiltin = \"table\"\nleg_inset = 0\nposition = [3, 3, 0]\nrotation_deg = [0, 0, 33]\nscale = [2, 1, 1]\n[mesh]\npatch_size = 0.2\n",
+        std::path::Path::new("."),
+    )
+    .unwrap();
+    let (m, report) = mesh::build_with_report(&s).unwrap();
+    m.validate().unwrap();
+    let (w, d, t, h, l) = (1.2, 0.8, 0.03, 0.75, 0.05);
+    let want = 2.0 * w * d * 2.0 - 4.0 * l * l * 2.0
+        + 2.0 * (w * 2.0) * t
+        + 2.0 * d * t
+        + 4.0 * (2.0 * l * 2.0 + 2.0 * l) * (h - t);
+    let got = m.object_area_m2("table");
+    assert!(close(got, want, 1e-9), "{got} vs {want}");
+    assert_eq!(report.partly_hidden_faces, 1);
+    // Flush legs: their outer sides continue the top's edges in one plane, one grid each.
+    assert!(m.hanging_vertices().is_empty());
+}

@@ -323,12 +323,15 @@ fn table_area_is_box_area_minus_hidden_faces() {
     let (w, d, t, h, l) = (1.2, 0.8, 0.03, 0.75, 0.05);
     let top = 2.0 * (w * d + w * t + d * t);
     let leg_sides = 4.0 * l * (h - t);
-    let want = top + 4.0 * leg_sides;
+    // The underside is meshed around the legs' footprints.
+    let want = top + 4.0 * leg_sides - 4.0 * l * l;
     let got = m.object_area_m2("table");
     assert!(close(got, want, 1e-12), "{got} vs {want}");
-    // Hidden: each leg's top (under the table top) and bottom (on the floor).
+    // Hidden: each leg's top (under the table top) and bottom (on the floor); partly, the
+    // top's underside.
     assert_eq!(report.hidden_faces, 8);
-    assert!(close(report.hidden_area_m2, 8.0 * l * l, 1e-12));
+    assert_eq!(report.partly_hidden_faces, 1);
+    assert!(close(report.hidden_area_m2, 12.0 * l * l, 1e-12));
     // Outward normals: every table patch faces away from the box it belongs to; check the
     // top's upper face points up.
     assert!(m.patches.iter().any(|p| p.object == 3
@@ -354,7 +357,8 @@ fn chair_hides_backrest_bottom_and_leg_ends() {
     // 4 leg tops + 4 leg bottoms + the backrest's bottom on the seat.
     assert_eq!(report.hidden_faces, 9);
     let (w, d, sh, st, l, bh, bt) = (0.45, 0.45, 0.45, 0.04, 0.04, 0.85, 0.04);
-    let seat = 2.0 * (w * d + w * st + d * st);
+    // The seat's top less the backrest's footprint, its underside less the legs'.
+    let seat = 2.0 * (w * d + w * st + d * st) - w * bt - 4.0 * l * l;
     let legs = 4.0 * 4.0 * l * (sh - st);
     let back = 2.0 * (w * (bh - sh) + bt * (bh - sh)) + w * bt;
     assert!(close(m.object_area_m2("chair"), seat + legs + back, 1e-12));
@@ -674,8 +678,10 @@ fn table_chair_room_figures() {
     let (m, report) = mesh::build_with_report(&s).unwrap();
     m.validate().unwrap();
     let room = 2.0 * (4.0 * 5.0 + 5.0 * 3.0 + 3.0 * 4.0);
-    let table = 2.0 * (1.2 * 0.8 + 1.2 * 0.03 + 0.8 * 0.03) + 4.0 * 4.0 * 0.05 * 0.72;
-    let chair = 2.0 * (0.45 * 0.45 + 0.45 * 0.04 + 0.45 * 0.04)
+    // Less the footprints of the legs under the top and seat, and of the backrest on it.
+    let table =
+        2.0 * (1.2 * 0.8 + 1.2 * 0.03 + 0.8 * 0.03) + 4.0 * 4.0 * 0.05 * 0.72 - 4.0 * 0.05 * 0.05;
+    let chair = 2.0 * (0.45 * 0.45 + 0.45 * 0.04 + 0.45 * 0.04) - 0.45 * 0.04 - 4.0 * 0.04 * 0.04
         + 16.0 * 0.04 * 0.41
         + 2.0 * (0.45 * 0.4 + 0.04 * 0.4)
         + 0.45 * 0.04;
@@ -808,7 +814,8 @@ fn huge_and_tiny_extremes_do_not_blow_up() {
     m.validate().unwrap();
     assert!(report.slivers.is_empty(), "{:?}", report.slivers);
     let table = m.object_area_m2("table");
-    let want = 1e-6 * (2.0 * (1.2 * 0.8 + 1.2 * 0.03 + 0.8 * 0.03) + 16.0 * 0.05 * 0.72);
+    let want = 1e-6
+        * (2.0 * (1.2 * 0.8 + 1.2 * 0.03 + 0.8 * 0.03) + 16.0 * 0.05 * 0.72 - 4.0 * 0.05 * 0.05);
     assert!(close(table, want, 1e-12), "{table} vs {want}");
 }
 
@@ -944,7 +951,8 @@ proptest! {
         let (m, report) = mesh::build_with_report(&s).unwrap();
         m.validate().unwrap();
         prop_assert_eq!(report.hidden_faces, 17);
-        let table = 2.0 * (1.2 * 0.8 + 1.2 * 0.03 + 0.8 * 0.03) + 16.0 * 0.05 * 0.72;
+        let table = 2.0 * (1.2 * 0.8 + 1.2 * 0.03 + 0.8 * 0.03) + 16.0 * 0.05 * 0.72
+            - 4.0 * 0.05 * 0.05;
         prop_assert!(close(m.object_area_m2("table"), table, 1e-12));
     }
 

@@ -58,9 +58,12 @@ pub struct MeshReport {
     /// Planar surfaces cut (room faces, box faces, OBJ polygons or their triangles).
     pub surfaces: usize,
     /// Box and OBJ faces dropped because they face into the floor, a wall or the ceiling
-    /// they lie on, or lie on or in another box of the same piece of furniture.
+    /// they lie on, or are covered by other boxes of the same piece of furniture.
     pub hidden_faces: usize,
-    /// Their area, m^2.
+    /// Box faces partly covered by other boxes of the same piece (the table top's
+    /// underside on the legs): only the exposed part is meshed.
+    pub partly_hidden_faces: usize,
+    /// The area dropped from both, m^2.
     pub hidden_area_m2: f64,
     /// Polygons dropped for having (almost) no area: collinear or repeated corners.
     pub zero_area_dropped: usize,
@@ -98,6 +101,32 @@ struct Surface {
     from_obj: bool,
     /// A face of the room itself.
     room: bool,
+    /// Furniture faces in one plane, meshed as a grid of exposed rectangles (then `pts` is
+    /// the grid's bounding rectangle, which gives the plane and orientation).
+    grid: Option<GridSurface>,
+}
+
+/// A [`furniture::FaceGrid`] placed in the world.
+struct GridSurface {
+    grid: furniture::FaceGrid,
+    placement: crate::scene::Placement,
+    /// Set when the surface is lifted off a room surface: (axis, new world coordinate).
+    lift: Option<(usize, f64)>,
+    /// Box faces still in it (not entirely covered).
+    faces: usize,
+    /// Exposed area, m^2.
+    area_m2: f64,
+}
+
+impl GridSurface {
+    /// The world point of local grid coordinates `(ua, ub)`.
+    fn world(&self, ua: f64, ub: f64) -> DVec3 {
+        let mut p = self.placement.apply(self.grid.point(ua, ub));
+        if let Some((k, v)) = self.lift {
+            p[k] = v;
+        }
+        p
+    }
 }
 
 /// Build the mesh and say what was dropped, split or flagged.
@@ -133,6 +162,7 @@ pub fn build_with_report(scene: &Scene) -> Result<(Mesh, MeshReport), MeshError>
                         label: format!("room {name}"),
                         from_obj: false,
                         room: true,
+                        grid: None,
                     });
                 }
             }
@@ -180,13 +210,17 @@ pub fn build_with_report(scene: &Scene) -> Result<(Mesh, MeshReport), MeshError>
                 for (value, inward) in [(0.0, 1.0), (room.size_m[k], -1.0)] {
                     let on = s.pts.iter().all(|p| (p[k] - value).abs() <= tol);
                     if on && n[k] * inward < -1.0 + 1e-9 {
-                        report.hidden_faces += 1;
+                        let (faces, area) = s.grid.as_ref().map_or((1, area), |g| (g.faces, g.area_m2));
+                        report.hidden_faces += faces;
                         report.hidden_area_m2 += area;
                         return false;
                     }
                     if on && n[k] * inward > 1.0 - 1e-9 {
                         for p in &mut s.pts {
                             p[k] = value + inward * lift;
+                        }
+                        if let Some(g) = &mut s.grid {
+                            g.lift = Some((k, value + inward * lift));
                         }
                         report.lifted_faces += 1;
                         report.warnings.push(format!(
@@ -300,6 +334,21 @@ fn cut(
     extent: f64,
     report: &mut MeshReport,
 ) -> Result<(), MeshError> {
+    if let Some(g) = &s.grid {
+        report.surfaces += 1;
+        let gr = &g.grid;
+        c.grid(
+            &gr.a,
+            &gr.b,
+            &|i, j| gr.is_exposed(i, j),
+            &|ua, ub| g.world(ua, ub),
+            gr.side < 0,
+            n,
+            s.refl,
+            s.object,
+        )?;
+        return Ok(());
+    }
     let p = &s.pts;
     match p.len() {
         3 => {
@@ -380,6 +429,7 @@ fn object_surfaces(o: &Object, id: u32, out: &mut Vec<Surface>, report: &mut Mes
                     label: label.clone(),
                     from_obj: true,
                     room: false,
+                    grid: None,
                 });
                 if o.two_sided {
                     out.push(Surface {
@@ -389,6 +439,7 @@ fn object_surfaces(o: &Object, id: u32, out: &mut Vec<Surface>, report: &mut Mes
                         label: format!("{label} (back)"),
                         from_obj: true,
                         room: false,
+                        grid: None,
                     });
                 }
             }
@@ -396,24 +447,47 @@ fn object_surfaces(o: &Object, id: u32, out: &mut Vec<Surface>, report: &mut Mes
         }
     };
     let refl = o.reflectance.unwrap_or(DEFAULT_OBJECT_REFLECTANCE);
-    for (i, b) in blocks.iter().enumerate() {
-        for (fi, f) in furniture::box_faces(b.min, b.max).iter().enumerate() {
-            if furniture::covered(&blocks, i, f) {
-                report.hidden_faces += 1;
-                let w = o.placement;
-                let pts: Vec<DVec3> = f.corners.iter().map(|p| w.apply(*p)).collect();
-                report.hidden_area_m2 += polygon::area_normal(&pts).0;
-                continue;
+    let w = o.placement;
+    let world_area = |c: [DVec3; 4]| polygon::area_normal(&c.map(|p| w.apply(p))).0;
+    for (gi, g) in furniture::face_grids(&blocks).into_iter().enumerate() {
+        // Area of the faces in the plane, and of the exposed cells.
+        let mut exposed_m2 = 0.0;
+        for j in 0..g.b.len() - 1 {
+            for i in 0..g.a.len() - 1 {
+                if g.is_exposed(i, j) {
+                    exposed_m2 += world_area(g.rect(g.a[i], g.a[i + 1], g.b[j], g.b[j + 1]));
+                }
             }
-            out.push(Surface {
-                pts: f.corners.iter().map(|p| o.placement.apply(*p)).collect(),
-                refl,
-                object: id,
-                label: format!("object '{}' block {} face {}", o.name, i + 1, fi + 1),
-                from_obj: false,
-                room: false,
-            });
         }
+        let faces_m2: f64 = g
+            .faces
+            .iter()
+            .map(|f| world_area(g.rect(f[0], f[1], f[2], f[3])))
+            .sum();
+        report.hidden_faces += g.hidden;
+        report.partly_hidden_faces += g.partly_hidden;
+        report.hidden_area_m2 += (faces_m2 - exposed_m2).max(0.0);
+        if exposed_m2 <= 0.0 {
+            continue;
+        }
+        let (a0, a1) = (g.a[0], g.a[g.a.len() - 1]);
+        let (b0, b1) = (g.b[0], g.b[g.b.len() - 1]);
+        let pts = g.rect(a0, a1, b0, b1).map(|p| w.apply(p)).to_vec();
+        out.push(Surface {
+            pts,
+            refl,
+            object: id,
+            label: format!("object '{}' plane {}", o.name, gi + 1),
+            from_obj: false,
+            room: false,
+            grid: Some(GridSurface {
+                faces: g.faces.len() - g.hidden,
+                area_m2: exposed_m2,
+                grid: g,
+                placement: w,
+                lift: None,
+            }),
+        });
     }
 }
 

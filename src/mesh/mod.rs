@@ -1,9 +1,10 @@
 //! Patches: the surfaces of a scene cut into pieces small enough to carry one radiosity.
 //!
 //! [`build`] turns a [`crate::scene::Scene`] into a [`Mesh`]: the room's six faces (normals
-//! into the room), the built-in furniture's boxes (normals out of the boxes; faces hidden
-//! against the floor, a wall or another box of the same piece are not emitted) and OBJ
-//! polygons. Every planar convex quad becomes an `n x m` grid of quads and every triangle an
+//! into the room), the built-in furniture's boxes (normals out of the boxes; faces against
+//! the floor, a wall or the ceiling are not emitted, and the parts of faces covered by
+//! another box of the same piece, such as the table top's underside on its legs, are cut
+//! out; the faces of a piece lying in one plane are one surface) and OBJ polygons. Every planar convex quad becomes an `n x m` grid of quads and every triangle an
 //! `N x N` grid of similar triangles (N = 2^k is k rounds of midpoint splitting), with no
 //! edge longer than `[mesh] patch_size`; the vertices of one surface are shared between its
 //! patches, so a renderer can interpolate vertex radiosity (Gouraud). Vertices are not

@@ -141,6 +141,112 @@ impl Cutter<'_> {
         Ok(nu * nv)
     }
 
+    /// A grid of rectangles of one plane: lines `la` x `lb` (local coordinates, sorted),
+    /// cells (i, j) meshed where `exposed(i, j)`, `world(ua, ub)` the world point of local
+    /// coordinates. Each interval between lines is cut so that no edge exceeds the patch
+    /// size and, over the meshed cells, no side ratio exceeds `max_aspect`; vertices are
+    /// shared across the whole grid. Corners go `(a, b)`, `(a+, b)`, `(a+, b+)`, `(a, b+)`,
+    /// reversed when `flip`. Returns the patch count.
+    #[allow(clippy::too_many_arguments)]
+    pub fn grid(
+        &mut self,
+        la: &[f64],
+        lb: &[f64],
+        exposed: &dyn Fn(usize, usize) -> bool,
+        world: &dyn Fn(f64, f64) -> DVec3,
+        flip: bool,
+        n: DVec3,
+        refl: [f64; 3],
+        obj: u32,
+    ) -> Result<usize, MeshError> {
+        let (na, nb) = (la.len() - 1, lb.len() - 1);
+        // World lengths of the intervals (the placement is a rotation and a scale per axis,
+        // so any row or column gives the same).
+        let len_a: Vec<f64> = (0..na)
+            .map(|i| (world(la[i + 1], lb[0]) - world(la[i], lb[0])).length())
+            .collect();
+        let len_b: Vec<f64> = (0..nb)
+            .map(|j| (world(la[0], lb[j + 1]) - world(la[0], lb[j])).length())
+            .collect();
+        let used_a: Vec<bool> = (0..na).map(|i| (0..nb).any(|j| exposed(i, j))).collect();
+        let used_b: Vec<bool> = (0..nb).map(|j| (0..na).any(|i| exposed(i, j))).collect();
+        let mut ca: Vec<usize> = len_a.iter().map(|l| cells(l / self.patch_size_m)).collect();
+        let mut cb: Vec<usize> = len_b.iter().map(|l| cells(l / self.patch_size_m)).collect();
+        // A thin row forces its columns finer and the other way round; a few rounds settle
+        // it (the thinnest interval is never cut further).
+        for _ in 0..8 {
+            let min_of = |len: &[f64], c: &[usize], used: &[bool]| {
+                (0..len.len())
+                    .filter(|&i| used[i])
+                    .map(|i| len[i] / c[i] as f64)
+                    .fold(f64::INFINITY, f64::min)
+            };
+            let (da, db) = (min_of(&len_a, &ca, &used_a), min_of(&len_b, &cb, &used_b));
+            let mut changed = false;
+            for (l, c) in len_a.iter().zip(&mut ca) {
+                if l / *c as f64 > self.max_aspect * db {
+                    *c = cells(l / (self.max_aspect * db));
+                    changed = true;
+                }
+            }
+            for (l, c) in len_b.iter().zip(&mut cb) {
+                if l / *c as f64 > self.max_aspect * da {
+                    *c = cells(l / (self.max_aspect * da));
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        // Fine lines: (coordinate, coarse interval).
+        let fine = |l: &[f64], c: &[usize]| -> Vec<(f64, usize)> {
+            let mut out = Vec::new();
+            for (i, &k) in c.iter().enumerate() {
+                for t in 0..k {
+                    out.push((l[i] + (l[i + 1] - l[i]) * (t as f64 / k as f64), i));
+                }
+            }
+            out.push((l[l.len() - 1], c.len()));
+            out
+        };
+        let (fa, fb) = (fine(la, &ca), fine(lb, &cb));
+        let count: usize = (0..nb)
+            .flat_map(|j| (0..na).map(move |i| (i, j)))
+            .filter(|&(i, j)| exposed(i, j))
+            .map(|(i, j)| ca[i] * cb[j])
+            .sum();
+        self.check_budget(count)?;
+        let w = fa.len();
+        let mut index = vec![u32::MAX; w * fb.len()];
+        let mut vertex = |mesh: &mut Mesh, i: usize, j: usize| -> u32 {
+            let slot = &mut index[j * w + i];
+            if *slot == u32::MAX {
+                mesh.vertices.push(world(fa[i].0, fb[j].0));
+                *slot = mesh.vertices.len() as u32 - 1;
+            }
+            *slot
+        };
+        for (j, &(_, cj)) in fb[..fb.len() - 1].iter().enumerate() {
+            for (i, &(_, ci)) in fa[..w - 1].iter().enumerate() {
+                if !exposed(ci, cj) {
+                    continue;
+                }
+                let mut corners = vec![
+                    vertex(self.mesh, i, j),
+                    vertex(self.mesh, i + 1, j),
+                    vertex(self.mesh, i + 1, j + 1),
+                    vertex(self.mesh, i, j + 1),
+                ];
+                if flip {
+                    corners.swap(1, 3);
+                }
+                self.push(corners, n, refl, obj);
+            }
+        }
+        Ok(count)
+    }
+
     /// A triangle (counter-clockwise seen from the front, normal `n`) as an `N x N` grid of
     /// similar triangles, N the smallest count that brings the longest edge within the patch
     /// size, or `min_rows` if larger (the triangles of one polygon share one N, so the points
