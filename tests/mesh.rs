@@ -35,7 +35,25 @@ fn table_chair() -> (Scene, Mesh, Mesh) {
 #[test]
 #[ignore = "prints the figures for the report"]
 fn mesh_figures_table_chair() {
-    let (_, coarse, fine) = table_chair();
+    let (s, coarse, fine) = table_chair();
+    let lums: Vec<Luminaire> = s
+        .luminaires
+        .iter()
+        .map(|l| {
+            let d = candela::cli::load::load(&l.file).unwrap().distribution;
+            Luminaire::new(Arc::new(d), l.position_m, l.rotation(), l.flux_scale)
+        })
+        .collect();
+    let points: Vec<DVec3> = lums.iter().map(|l| l.position).collect();
+    let geometry = candela::radiosity::Geometry::new(&coarse, &points);
+    let (_, report) = mesh::refine_with_report(
+        &coarse,
+        &|p, n| candela::radiosity::direct::illuminance_at(&geometry, &lums, p, n, &[]).0,
+        &RefineRule::from_settings(&s.mesh),
+    );
+    println!("refinement: {report:?}");
+    let (tris, quads): (Vec<_>, Vec<_>) = fine.patches.iter().partition(|p| p.corners.len() == 3);
+    println!("refined: {} triangles, {} quads", tris.len(), quads.len());
     println!(
         "table-chair: coarse {} patches ({} hanging vertices), refined {} patches ({} hanging vertices)",
         coarse.patches.len(),

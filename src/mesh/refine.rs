@@ -17,10 +17,11 @@
 //! 1. *Balance* (2:1): a patch with an edge whose midpoint is itself split (a neighbour two
 //!    levels finer) is split too, until every edge carries at most one hanging midpoint.
 //! 2. *Conform*: each patch with hanging midpoints is replaced by a fixed template of
-//!    pieces that have them as corners. A quad with one midpoint becomes three triangles
-//!    (a fan from it); with two on opposite edges, two quads; with two on adjacent edges, the
-//!    corner triangle between them, a quad and a triangle; with three, a quad and three
-//!    triangles; with four, the usual four quads. A triangle with one becomes two, with two a
+//!    pieces that have them as corners, the fewest that stay convex without a new vertex.
+//!    A quad with one midpoint becomes a triangle and a quad (a chord to the nearer
+//!    opposite corner); with two on opposite edges, two quads; with two on adjacent edges,
+//!    the corner triangle between them, a quad and a triangle; with three, two quads and a
+//!    triangle; with four, the usual four quads. A triangle with one becomes two, with two a
 //!    triangle and a trapezoid, with three the usual four. Every piece is cut from a planar
 //!    convex patch along chords between its boundary points, so it is planar, strictly
 //!    convex and of positive area, and the pieces tile the patch exactly (area per object
@@ -355,12 +356,23 @@ fn conform(verts: &mut Vec<DVec3>, mids: &mut Mids, p: &Patch) -> Vec<Patch> {
             ]
         }
         (_, 1) => {
+            // A chord from the midpoint to the nearer opposite corner: a triangle and a
+            // convex quad.
             let e = (0..4).find(|&i| has(i)).unwrap_or(0);
-            vec![
-                vec![mm(e), cc(e + 1), cc(e + 2)],
-                vec![mm(e), cc(e + 2), cc(e + 3)],
-                vec![mm(e), cc(e + 3), cc(e)],
-            ]
+            let at = |i: u32| verts[i as usize];
+            let to2 = (at(cc(e + 2)) - at(mm(e))).length();
+            let to3 = (at(cc(e + 3)) - at(mm(e))).length();
+            if to2 <= to3 {
+                vec![
+                    vec![mm(e), cc(e + 1), cc(e + 2)],
+                    vec![cc(e), mm(e), cc(e + 2), cc(e + 3)],
+                ]
+            } else {
+                vec![
+                    vec![cc(e), mm(e), cc(e + 3)],
+                    vec![mm(e), cc(e + 1), cc(e + 2), cc(e + 3)],
+                ]
+            }
         }
         (_, 2) if has(0) == has(2) => {
             let e = if has(0) { 0 } else { 1 };
@@ -382,10 +394,9 @@ fn conform(verts: &mut Vec<DVec3>, mids: &mut Mids, p: &Patch) -> Vec<Patch> {
             let j = (0..4).find(|&i| !has(i)).unwrap_or(0);
             let (a, b, cx) = (j + 1, j + 2, j + 3);
             vec![
-                vec![cc(a), mm(a), mm(cx), cc(j)],
-                vec![mm(b), cc(b + 1), mm(cx)],
-                vec![mm(b), mm(cx), mm(a)],
-                vec![mm(b), mm(a), cc(a + 1)],
+                vec![cc(a), mm(a), mm(cx), cc(j + 4)],
+                vec![mm(a), cc(b), mm(b), mm(cx)],
+                vec![mm(b), cc(cx), mm(cx)],
             ]
         }
     };
@@ -458,4 +469,81 @@ fn split_patch(verts: &mut Vec<DVec3>, mids: &mut Mids, p: &Patch) -> Vec<Patch>
         ]
     };
     make(verts, p, kids)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every template, on a skewed convex quad and a scalene triangle, for every subset of
+    /// edges carrying a midpoint: the pieces tile the patch (area to rounding), are strictly
+    /// convex with the patch's orientation, and have every midpoint as a corner.
+    #[test]
+    fn every_template_tiles_its_patch() {
+        let shapes: [Vec<DVec3>; 2] = [
+            vec![
+                DVec3::new(0.0, 0.0, 0.0),
+                DVec3::new(1.3, 0.1, 0.0),
+                DVec3::new(1.1, 0.9, 0.0),
+                DVec3::new(0.2, 0.7, 0.0),
+            ],
+            vec![
+                DVec3::new(0.0, 0.0, 0.0),
+                DVec3::new(1.0, 0.2, 0.0),
+                DVec3::new(0.3, 0.8, 0.0),
+            ],
+        ];
+        for pts in shapes {
+            let k = pts.len();
+            for subset in 0..(1u32 << k) {
+                let mut verts = pts.clone();
+                let mut mids = Mids::new();
+                for e in 0..k {
+                    if subset & (1 << e) != 0 {
+                        let (a, b) = (e as u32, ((e + 1) % k) as u32);
+                        verts.push((pts[a as usize] + pts[b as usize]) * 0.5);
+                        mids.insert((a.min(b), a.max(b)), verts.len() as u32 - 1);
+                    }
+                }
+                let corners: Vec<u32> = (0..k as u32).collect();
+                let (area, normal) = area_normal(&pts);
+                let p = Patch {
+                    corners,
+                    normal,
+                    area_m2: area,
+                    centroid: centroid(&pts),
+                    reflectance: [0.5; 3],
+                    object: 0,
+                };
+                let pieces = conform(&mut verts, &mut mids, &p);
+                let sum: f64 = pieces.iter().map(|q| q.area_m2).sum();
+                assert!((sum - area).abs() < 1e-14, "{k} corners, subset {subset:b}");
+                for q in &pieces {
+                    let c: Vec<DVec3> = q.corners.iter().map(|&i| verts[i as usize]).collect();
+                    let n = c.len();
+                    assert!((3..=4).contains(&n));
+                    for j in 0..n {
+                        let t = (c[(j + 1) % n] - c[j]).cross(c[(j + 2) % n] - c[(j + 1) % n]);
+                        assert!(
+                            t.dot(normal) > 1e-6,
+                            "{k} corners, subset {subset:b}: {c:?}"
+                        );
+                    }
+                }
+                for &m in mids.values() {
+                    assert!(pieces.iter().any(|q| q.corners.contains(&m)));
+                }
+                let expect = match (k, subset.count_ones()) {
+                    (_, 0) => 1,
+                    (3, 1) | (3, 2) => 2,
+                    (3, _) => 4,
+                    (_, 1) => 2,
+                    (_, 2) if subset == 0b0101 || subset == 0b1010 => 2,
+                    (_, 2) | (_, 3) => 3,
+                    _ => 4,
+                };
+                assert_eq!(pieces.len(), expect, "{k} corners, subset {subset:b}");
+            }
+        }
+    }
 }
