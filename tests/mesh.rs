@@ -139,7 +139,11 @@ fn refined_mesh_has_no_hanging_vertices() {
     }
     // Counting: each split adds 3 patches; the conform templates add the rest.
     let splits: usize = report.splits_per_level.iter().sum::<usize>() + report.balance_splits;
-    assert!(r.patches.len() > m.patches.len() + 3 * splits);
+    assert_eq!(
+        r.patches.len(),
+        m.patches.len() + 3 * splits + report.conform_added
+    );
+    assert!(report.conform_added >= report.conformed);
 }
 
 #[test]

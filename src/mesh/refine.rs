@@ -95,6 +95,9 @@ pub struct RefineReport {
     pub balance_splits: usize,
     /// Patches replaced by a template so that their neighbours' midpoints become corners.
     pub conformed: usize,
+    /// Patches those templates added (pieces less the patches they replace): the refined
+    /// mesh has `coarse + 3 * (splits + balance_splits) + conform_added` patches.
+    pub conform_added: usize,
     /// Splitting stopped early at [`RefineRule::max_patches`].
     pub truncated: bool,
 }
@@ -282,6 +285,7 @@ fn refine_once(
         let pieces = conform(&mut m.vertices, &mut mids, &p);
         if pieces.len() > 1 {
             report.conformed += 1;
+            report.conform_added += pieces.len() - 1;
         }
         next.extend(pieces);
     }
