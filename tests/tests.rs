@@ -7,6 +7,7 @@ mod formats_gonio;
 mod formats_ies;
 mod formats_ldt;
 mod hierarchy;
+mod mesh;
 mod photometry;
 mod plot;
 mod radiosity;
