@@ -147,17 +147,16 @@ impl Geometry {
             return (1.0, 0);
         }
         let (a, b) = (&self.samples2[i], &self.samples2[j]);
-        let n = a.len().max(b.len());
         let mut open = 0;
-        for k in 0..n {
+        for k in 0..VISIBILITY_RAYS {
             // Pair the points crosswise so the rays fan over the pair's volume.
-            let p = a[k % a.len()].0;
-            let q = b[(k * 3 + 1) % b.len()].0;
+            let p = a[spread(a.len(), k)].0;
+            let q = b[spread(b.len(), (k * 3 + 1) % VISIBILITY_RAYS)].0;
             if !bvh.occluded(p, q, &skip) {
                 open += 1;
             }
         }
-        (open as f64 / n as f64, n as u64)
+        (open as f64 / VISIBILITY_RAYS as f64, VISIBILITY_RAYS as u64)
     }
 
     /// Patch `i` prepared for the form-factor kernels.
@@ -176,6 +175,17 @@ impl Geometry {
     pub fn blocked(&self, a: DVec3, b: DVec3, skip: &[u32]) -> bool {
         self.bvh.as_ref().is_some_and(|t| t.occluded(a, b, skip))
     }
+}
+
+/// Rays per visibility test between two patches.
+pub const VISIBILITY_RAYS: usize = 4;
+
+/// The `k`-th of [`VISIBILITY_RAYS`] points spread over `len` sample points: a quad's four
+/// Gauss points one each, a triangle's twelve (four sub-triangles of three) one from each
+/// sub-triangle, so a triangle costs no more rays than a quad.
+fn spread(len: usize, k: usize) -> usize {
+    let n = VISIBILITY_RAYS;
+    ((k * len) / n + (len / n) / 2).min(len - 1)
 }
 
 /// Which patches can occlude: those with some scene point strictly behind their plane.
