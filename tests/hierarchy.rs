@@ -213,3 +213,52 @@ fn an_empty_room_casts_no_rays() {
     assert_eq!(r.work.rays(), 0);
     assert!(r.work.links > 0);
 }
+
+#[test]
+fn grid_through_the_trees_matches_the_exact_sum() {
+    use candela::radiosity::grid::{illuminance, patch_share};
+    let (m, size) = furnished(8.0);
+    let src = DVec3::new(2.0, 2.5, 2.9);
+    let lum = Luminaire::new(isotropic(300.0), src, DMat3::IDENTITY, 1.0);
+    let mut pts = Vec::new();
+    for a in 0..6 {
+        for b in 0..7 {
+            // One ulp above the block's top: where rounding puts a workplane at the
+            // table's height.
+            let z = f64::from_bits(0.75f64.to_bits() + 1);
+            pts.push(DVec3::new(0.3 + 0.6 * a as f64, 0.3 + 0.7 * b as f64, z));
+        }
+    }
+    let mut with_src = pts.clone();
+    with_src.push(src);
+    let g = Geometry::new(&m, &with_src).with_enclosure(size, vec![]);
+    assert!(g.len() > candela::radiosity::solve::DENSE_MAX_PATCHES);
+    let r = solve_on(&g, &m, &lum, Solver::Auto, "error:0.01%");
+    let (vals, _) = illuminance(&g, std::slice::from_ref(&lum), &r, &pts, DVec3::Z);
+    let m_lum: Vec<f64> = r.exitance.iter().map(luminous).collect();
+    let mut on_top = 0;
+    for v in &vals {
+        let exact: f64 = (0..g.len())
+            .map(|j| patch_share(&g, &m_lum, v.position, DVec3::Z, j).0)
+            .sum();
+        let tree = v.lux - v.direct_lux;
+        assert!(
+            (tree / exact - 1.0).abs() < 5e-3,
+            "{:?}: {tree} vs {exact}",
+            v.position
+        );
+        // Points on the block's top see none of it.
+        let p = v.position;
+        if (1.4..=2.6).contains(&p.x) && (2.1..=2.9).contains(&p.y) {
+            on_top += 1;
+            let above: f64 = (0..g.len())
+                .map(|j| patch_share(&g, &m_lum, p + DVec3::Z * 1e-7, DVec3::Z, j).0)
+                .sum();
+            assert!(
+                (exact / above - 1.0).abs() < 1e-3,
+                "{p:?}: {exact} vs {above} just above"
+            );
+        }
+    }
+    assert!(on_top > 0);
+}

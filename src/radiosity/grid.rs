@@ -3,10 +3,8 @@
 //!
 //! `F(p → j)` is Lambert's contour formula near the patch and Gauss points on it farther
 //! away (the same switches as the patch-to-patch kernels); visibility rays are cast only
-//! when an occluder comes near the segment from the point to the patch.
-
-// Patch arrays are walked in step by index.
-#![allow(clippy::needless_range_loop)]
+//! when an occluder comes near the segment from the point to the patch. On meshes the
+//! solver treats hierarchically, far and dim patches are taken a node at a time.
 
 use glam::DVec3;
 use rayon::prelude::*;
@@ -14,8 +12,12 @@ use rayon::prelude::*;
 use super::direct::illuminance_at;
 use super::form_factor::{FAR_RATIO, FAR2_RATIO, point_to_polygon, sample_points};
 use super::geometry::Geometry;
+use super::hierarchy::DEFAULT_TOLERANCE;
+use super::hierarchy::points::{NodeExitance, reflected_at};
+use super::hierarchy::tree::Tree;
 use super::luminaire::Luminaire;
 use super::result::{Radiosity, luminous};
+use super::solve::DENSE_MAX_PATCHES;
 
 /// One grid point's result.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -28,7 +30,9 @@ pub struct GridValue {
     pub direct_lux: f64,
 }
 
-/// Illuminance at `points`, all with unit normal `normal`, and the rays cast.
+/// Illuminance at `points`, all with unit normal `normal`, and the rays cast. Above
+/// [`DENSE_MAX_PATCHES`] the reflected part is gathered through the patch trees
+/// ([`crate::radiosity::hierarchy::points`]), as the solve's couplings are.
 pub fn illuminance(
     geom: &Geometry,
     luminaires: &[Luminaire],
@@ -37,67 +41,95 @@ pub fn illuminance(
     normal: DVec3,
 ) -> (Vec<GridValue>, u64) {
     let m_lum: Vec<f64> = rad.exitance.iter().map(luminous).collect();
+    let tree = (geom.len() > DENSE_MAX_PATCHES).then(|| {
+        let tree = Tree::new(geom, &geom.objects);
+        let ex = NodeExitance::new(&tree, geom, &m_lum);
+        (tree, ex)
+    });
     let out: Vec<(GridValue, u64)> = points
         .par_iter()
         .map(|&p| {
-            let (direct_lux, mut rays) = illuminance_at(geom, luminaires, p, normal, &[]);
-            let mut ind = 0.0;
-            for j in 0..geom.len() {
-                if m_lum[j] <= 0.0 {
-                    continue;
+            let (direct_lux, rays) = illuminance_at(geom, luminaires, p, normal, &[]);
+            let leaf = |j: usize| patch_share(geom, &m_lum, p, normal, j);
+            let (ind, more) = match &tree {
+                Some((tree, ex)) => {
+                    reflected_at(geom, tree, ex, DEFAULT_TOLERANCE, p, normal, &leaf)
                 }
-                let (c, nj, size) = (geom.centroids[j], geom.normals[j], geom.diameters_m[j]);
-                if nj.dot(p - c) <= 0.0 {
-                    continue; // the point is behind the patch
-                }
-                let d = (c - p).length();
-                let f = if d > FAR_RATIO * size {
-                    let m = if d > FAR2_RATIO * size { 2 } else { 3 };
-                    sample_points(&geom.polys[j], m)
-                        .iter()
-                        .map(|&(q, w)| {
-                            let v = q - p;
-                            let r2 = v.length_squared();
-                            let (ca, cb) = (normal.dot(v), -nj.dot(v));
-                            if ca > 0.0 && cb > 0.0 {
-                                w * ca * cb / (std::f64::consts::PI * r2 * r2)
-                            } else {
-                                0.0
-                            }
-                        })
-                        .sum()
-                } else {
-                    point_to_polygon(p, normal, &geom.polys[j])
-                };
-                if f <= 0.0 {
-                    continue;
-                }
-                let mut vis = 1.0;
-                if let Some(bvh) = &geom.bvh
-                    && bvh.near_segment(p, c, 0.5 * size, &[j as u32])
-                {
-                    let pts = sample_points(&geom.polys[j], 2);
-                    let open = pts
-                        .iter()
-                        .filter(|(q, _)| !bvh.occluded(p, *q, &[j as u32]))
-                        .count();
-                    rays += pts.len() as u64;
-                    vis = open as f64 / pts.len() as f64;
-                }
-                ind += m_lum[j] * f * vis;
-            }
+                None => (0..geom.len()).fold((0.0, 0), |(e, r), j| {
+                    let (de, dr) = leaf(j);
+                    (e + de, r + dr)
+                }),
+            };
             (
                 GridValue {
                     position: p,
                     lux: direct_lux + ind,
                     direct_lux,
                 },
-                rays,
+                rays + more,
             )
         })
         .collect();
     let rays = out.iter().map(|x| x.1).sum();
     (out.into_iter().map(|x| x.0).collect(), rays)
+}
+
+/// Illuminance at `p` (normal `normal`) from patch `j`'s luminous exitance `m_lum[j]`,
+/// exactly (occlusion sampled by rays), and the rays cast.
+pub fn patch_share(
+    geom: &Geometry,
+    m_lum: &[f64],
+    p: DVec3,
+    normal: DVec3,
+    j: usize,
+) -> (f64, u64) {
+    if m_lum[j] <= 0.0 {
+        return (0.0, 0);
+    }
+    let (c, nj, size) = (geom.centroids[j], geom.normals[j], geom.diameters_m[j]);
+    // Behind the patch, or in its plane: a point on the table top (a workplane at the
+    // table's height) gets no light from the table top itself. Rounding puts such a point
+    // a few ulps off the plane, where the contour formula would see the patch edge-on
+    // from inside and return up to 1.
+    if nj.dot(p - c) <= 1e-12 * geom.scene_size_m.max(1e-300) {
+        return (0.0, 0);
+    }
+    let d = (c - p).length();
+    let f = if d > FAR_RATIO * size {
+        let m = if d > FAR2_RATIO * size { 2 } else { 3 };
+        sample_points(&geom.polys[j], m)
+            .iter()
+            .map(|&(q, w)| {
+                let v = q - p;
+                let r2 = v.length_squared();
+                let (ca, cb) = (normal.dot(v), -nj.dot(v));
+                if ca > 0.0 && cb > 0.0 {
+                    w * ca * cb / (std::f64::consts::PI * r2 * r2)
+                } else {
+                    0.0
+                }
+            })
+            .sum()
+    } else {
+        point_to_polygon(p, normal, &geom.polys[j])
+    };
+    if f <= 0.0 {
+        return (0.0, 0);
+    }
+    let mut vis = 1.0;
+    let mut rays = 0;
+    if let Some(bvh) = &geom.bvh
+        && bvh.near_segment(p, c, 0.5 * size, &[j as u32])
+    {
+        let pts = sample_points(&geom.polys[j], 2);
+        let open = pts
+            .iter()
+            .filter(|(q, _)| !bvh.occluded(p, *q, &[j as u32]))
+            .count();
+        rays = pts.len() as u64;
+        vis = open as f64 / pts.len() as f64;
+    }
+    (m_lum[j] * f * vis, rays)
 }
 
 /// Average, minimum, maximum and uniformity (min / average) of grid values, lx.

@@ -202,7 +202,12 @@ fn assess(
 }
 
 /// `Σ w_a w_b k(y_b − x_a)` and `Σ w_a w_b ∇_d k` over two point sets, front sides only.
-fn node_kernel(sa: &[(DVec3, f64)], na: DVec3, sb: &[(DVec3, f64)], nb: DVec3) -> (f64, DVec3) {
+pub(crate) fn node_kernel(
+    sa: &[(DVec3, f64)],
+    na: DVec3,
+    sb: &[(DVec3, f64)],
+    nb: DVec3,
+) -> (f64, DVec3) {
     let mut g = 0.0;
     let mut slope = DVec3::ZERO;
     for &(a, wa) in sa {

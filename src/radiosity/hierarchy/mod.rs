@@ -22,6 +22,7 @@
 //! rather than equal. The energy balance is computed from the operator actually used.
 
 pub mod links;
+pub mod points;
 pub mod tree;
 
 use glam::DVec3;
