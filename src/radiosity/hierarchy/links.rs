@@ -66,7 +66,12 @@ enum Verdict {
     Split,
 }
 
-/// The links below one pair of roots, in a fixed order.
+/// Pairs covering at least this many patch pairs are split across threads.
+const PARALLEL_PAIRS: usize = 1 << 14;
+
+/// The links below one pair of nodes, in depth-first order (first children first). Large
+/// pairs (the floor and the ceiling of a room hold most of the work) fork their two halves
+/// onto rayon; the order of the result is the same however many threads ran.
 pub fn refine(
     geom: &Geometry,
     tree: &Tree,
@@ -74,56 +79,89 @@ pub fn refine(
     p0: u32,
     q0: u32,
 ) -> (Vec<Link>, PairWork) {
+    let count = |k: u32| {
+        let n = &tree.nodes[k as usize];
+        (n.end - n.start) as usize
+    };
     let mut links = Vec::new();
     let mut work = PairWork::default();
+    if count(p0) * count(q0) >= PARALLEL_PAIRS {
+        if let Some([a, b]) = step(geom, tree, oracle, p0, q0, &mut links, &mut work) {
+            let ((la, wa), (lb, wb)) = rayon::join(
+                || refine(geom, tree, oracle, a.0, a.1),
+                || refine(geom, tree, oracle, b.0, b.1),
+            );
+            links.extend(la);
+            links.extend(lb);
+            work.add(&wa);
+            work.add(&wb);
+        }
+        return (links, work);
+    }
     let mut stack = vec![(p0, q0)];
     while let Some((p, q)) = stack.pop() {
-        let (np, nq) = (&tree.nodes[p as usize], &tree.nodes[q as usize]);
-        if np.is_leaf() && nq.is_leaf() {
-            let (a, b) = (tree.patch_of_leaf(p), tree.patch_of_leaf(q));
-            if let Some(g) = pair(geom, a, b, &mut work)
-                && g > 0.0
-            {
+        if let Some([a, b]) = step(geom, tree, oracle, p, q, &mut links, &mut work) {
+            // Pushed second-first, so the first child is refined first.
+            stack.push(b);
+            stack.push(a);
+        }
+    }
+    (links, work)
+}
+
+/// One candidate pair: culled, linked (pushed onto `links`), or split into the two pairs
+/// returned.
+fn step(
+    geom: &Geometry,
+    tree: &Tree,
+    oracle: &Oracle,
+    p: u32,
+    q: u32,
+    links: &mut Vec<Link>,
+    work: &mut PairWork,
+) -> Option<[(u32, u32); 2]> {
+    let (np, nq) = (&tree.nodes[p as usize], &tree.nodes[q as usize]);
+    if np.is_leaf() && nq.is_leaf() {
+        let (a, b) = (tree.patch_of_leaf(p), tree.patch_of_leaf(q));
+        if let Some(g) = pair(geom, a, b, work)
+            && g > 0.0
+        {
+            links.push(Link {
+                p,
+                q,
+                g_m2: g,
+                slope_m: DVec3::ZERO,
+            });
+        }
+        return None;
+    }
+    match assess(geom, tree, oracle, p, q, work) {
+        Verdict::Culled => {
+            work.culled += 1;
+            None
+        }
+        Verdict::Link(g, slope) => {
+            if g > 0.0 {
                 links.push(Link {
                     p,
                     q,
                     g_m2: g,
-                    slope_m: DVec3::ZERO,
+                    slope_m: slope,
                 });
             }
-            continue;
+            None
         }
-        match assess(geom, tree, oracle, p, q, &mut work) {
-            Verdict::Culled => work.culled += 1,
-            Verdict::Link(g, slope) => {
-                if g > 0.0 {
-                    links.push(Link {
-                        p,
-                        q,
-                        g_m2: g,
-                        slope_m: slope,
-                    });
-                }
-            }
-            Verdict::Split => {
-                let split_p = !np.is_leaf() && (nq.is_leaf() || np.radius_m >= nq.radius_m);
-                let (keep, [c0, c1]) = if split_p {
-                    (q, np.children)
-                } else {
-                    (p, nq.children)
-                };
-                // Pushed second-first, so the first child is refined first.
-                if split_p {
-                    stack.push((c1, keep));
-                    stack.push((c0, keep));
-                } else {
-                    stack.push((keep, c1));
-                    stack.push((keep, c0));
-                }
-            }
+        Verdict::Split => {
+            let split_p = !np.is_leaf() && (nq.is_leaf() || np.radius_m >= nq.radius_m);
+            Some(if split_p {
+                let [c0, c1] = np.children;
+                [(c0, q), (c1, q)]
+            } else {
+                let [c0, c1] = nq.children;
+                [(p, c0), (p, c1)]
+            })
         }
     }
-    (links, work)
 }
 
 /// Signs of `n·(v − c)` over the corners of `node` (its patch's polygon for a leaf, its
