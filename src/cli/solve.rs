@@ -379,6 +379,13 @@ fn print_text(r: &Report) {
         r.work.form_factor_pairs,
         r.work.pairs_culled
     );
+    if r.work.links > 0 {
+        println!(
+            "hierarchy: {} links in place of {} patch pairs",
+            r.work.links,
+            r.patches * r.patches.saturating_sub(1) / 2
+        );
+    }
     let stages: Vec<String> = r
         .stage_seconds
         .iter()
