@@ -262,3 +262,25 @@ fn grid_through_the_trees_matches_the_exact_sum() {
     }
     assert!(on_top > 0);
 }
+
+#[test]
+fn grid_points_inside_a_solid_are_left_out() {
+    use candela::radiosity::grid::{illuminance, inside_solid, stats};
+    let (m, size) = furnished(2.0);
+    let src = DVec3::new(2.0, 2.5, 2.9);
+    let lum = Luminaire::new(isotropic(300.0), src, DMat3::IDENTITY, 1.0);
+    let inside = DVec3::new(2.0, 2.5, 0.4);
+    let on_top = DVec3::new(2.0, 2.5, 0.75);
+    let open = DVec3::new(0.5, 0.5, 0.75);
+    let g = Geometry::new(&m, &[src, inside, on_top, open]).with_enclosure(size, vec![]);
+    assert!(inside_solid(&g, inside));
+    assert!(!inside_solid(&g, on_top) && !inside_solid(&g, open));
+    let r = solve_on(&g, &m, &lum, Solver::Auto, "error:1%");
+    let pts = [inside, on_top, open];
+    let (vals, _) = illuminance(&g, std::slice::from_ref(&lum), &r, &pts, DVec3::Z);
+    assert!(vals[0].inside && vals[0].lux == 0.0);
+    assert!(!vals[1].inside && vals[1].lux > 0.0);
+    let (avg, min, _, _) = stats(&vals);
+    assert_eq!(min, vals[1].lux.min(vals[2].lux));
+    assert!((avg - 0.5 * (vals[1].lux + vals[2].lux)).abs() < 1e-12);
+}

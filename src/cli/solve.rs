@@ -75,6 +75,8 @@ pub struct Args {
 struct GridReport {
     name: String,
     points: usize,
+    /// Points inside solid objects: 0 lx in the CSV, left out of the statistics.
+    inside_points: usize,
     average_lux: f64,
     min_lux: f64,
     max_lux: f64,
@@ -335,6 +337,7 @@ fn make_report(
                 GridReport {
                     name: name.clone(),
                     points: v.len(),
+                    inside_points: v.iter().filter(|x| x.inside).count(),
                     average_lux: j(avg),
                     min_lux: j(min),
                     max_lux: j(max),
@@ -393,8 +396,13 @@ fn print_text(r: &Report) {
         .collect();
     println!("time: {}", stages.join(", "));
     for g in &r.grids {
+        let inside = if g.inside_points > 0 {
+            format!(", {} inside objects left out", g.inside_points)
+        } else {
+            String::new()
+        };
         println!(
-            "grid {} ({} points): average {} lx, min {} lx, max {} lx, uniformity {}",
+            "grid {} ({} points{inside}): average {} lx, min {} lx, max {} lx, uniformity {}",
             g.name,
             g.points,
             fixed(g.average_lux, 2),

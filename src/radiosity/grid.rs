@@ -28,6 +28,9 @@ pub struct GridValue {
     pub lux: f64,
     /// Its direct part, lx.
     pub direct_lux: f64,
+    /// The point lies inside a solid object (a grid at 0.75 m through a chair's backrest):
+    /// it gets 0 lx and is left out of [`stats`].
+    pub inside: bool,
 }
 
 /// Illuminance at `points`, all with unit normal `normal`, and the rays cast. Above
@@ -49,6 +52,15 @@ pub fn illuminance(
     let out: Vec<(GridValue, u64)> = points
         .par_iter()
         .map(|&p| {
+            if inside_solid(geom, p) {
+                let zero = GridValue {
+                    position: p,
+                    lux: 0.0,
+                    direct_lux: 0.0,
+                    inside: true,
+                };
+                return (zero, INSIDE_PROBES.len() as u64);
+            }
             let (direct_lux, rays) = illuminance_at(geom, luminaires, p, normal, &[]);
             let leaf = |j: usize| patch_share(geom, &m_lum, p, normal, j);
             let (ind, more) = match &tree {
@@ -65,13 +77,31 @@ pub fn illuminance(
                     position: p,
                     lux: direct_lux + ind,
                     direct_lux,
+                    inside: false,
                 },
-                rays + more,
+                rays + more + INSIDE_PROBES.len() as u64 * u64::from(geom.bvh.is_some()),
             )
         })
         .collect();
     let rays = out.iter().map(|x| x.1).sum();
     (out.into_iter().map(|x| x.0).collect(), rays)
+}
+
+/// Directions probed by [`inside_solid`].
+const INSIDE_PROBES: [DVec3; 3] = [DVec3::Z, DVec3::NEG_Z, DVec3::X];
+
+/// Whether `p` is inside a solid: along each probe direction the first surface met is
+/// seen from behind. Three directions must agree, so a point on a surface (the workplane
+/// on a table top) or beside an open OBJ shell is not taken for inside.
+pub fn inside_solid(geom: &Geometry, p: DVec3) -> bool {
+    let Some(bvh) = &geom.bvh else {
+        return false;
+    };
+    let reach = 2.0 * geom.scene_size_m.max(1e-300);
+    INSIDE_PROBES.iter().all(|&dir| {
+        bvh.intersect(p, dir, reach)
+            .is_some_and(|(_, patch)| geom.normals[patch as usize].dot(dir) > 0.0)
+    })
 }
 
 /// Illuminance at `p` (normal `normal`) from patch `j`'s luminous exitance `m_lum[j]`,
@@ -132,8 +162,11 @@ pub fn patch_share(
     (m_lum[j] * f * vis, rays)
 }
 
-/// Average, minimum, maximum and uniformity (min / average) of grid values, lx.
+/// Average, minimum, maximum and uniformity (min / average) of grid values, lx, over the
+/// points not inside solids.
 pub fn stats(values: &[GridValue]) -> (f64, f64, f64, f64) {
+    let values: Vec<GridValue> = values.iter().filter(|v| !v.inside).copied().collect();
+    let values = &values[..];
     if values.is_empty() {
         return (0.0, 0.0, 0.0, 0.0);
     }
