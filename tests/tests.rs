@@ -10,6 +10,7 @@ mod photometry;
 mod plot;
 mod radiosity;
 mod radiosity_cli;
+mod radiosity_direct;
 mod render;
 mod scene;
 mod util;

@@ -1,23 +1,59 @@
 //! The direct stage: every luminaire's distribution applied to every patch and every grid
 //! point, `E = I(C, gamma) cos(theta) / d^2`, with shadow rays where the scene can occlude.
 //!
-//! A patch's illuminance is the mean over Gauss sample points: 2×2 on a quad, and a quad
-//! nearer a luminaire than twice its diameter is split into four, recursively (up to 6
-//! levels), until each piece is that far away; other polygons get `m = ceil(2 × diameter /
-//! distance)` (2..8) sub-triangles per side. The flux a patch receives thus converges as
-//! the patch shrinks, and stays accurate right under a luminaire mounted close to a
-//! surface. Cosines are dot
-//! products of f64 vectors; no angle is ever taken and then un-taken.
+//! # Patch fluxes that add up to what the luminaires emit
+//!
+//! A patch's direct flux is `Σ_s share_s ∫ I dΩ` over the solid angle the patch subtends
+//! at each sub-source `s` (the `I cos θ / d²` area integral written in the form that can
+//! conserve energy). Two choices make the patch fluxes of a closed room add up to the
+//! emitted flux:
+//!
+//! * **One emitter for every patch.** The sub-source grid (the five-times rule) is chosen
+//!   once per luminaire and hemisphere, from the nearest patch on that side of the
+//!   opening's plane, not per receiving point: receivers that saw different grids would
+//!   see different emitters, and the fluxes would no longer integrate to the emitted flux
+//!   (0.09% too much on the demo room). The two hemispheres get their own grids so that a
+//!   ceiling a few centimetres above a downlight does not make the floor pay for a fine
+//!   grid. This stays exact because each sub-source of a hemisphere's grid emits only into
+//!   that hemisphere *as seen from itself*: patches are clipped, exactly, by the plane
+//!   through each layer of sub-sources (a layer is one step along the opening's height),
+//!   so the pieces of all patches tile each sub-source's half-sphere once. Each
+//!   sub-source's share times the hemisphere's flux, summed, is the luminaire's flux.
+//! * **Exact solid angles.** A patch (after clipping) is cut into pieces, and each piece's
+//!   flux is `Ω · Σ_k w_k I_k / Σ_k w_k`: its exact solid angle (Van Oosterom–Strackee,
+//!   per triangle) times the mean intensity over 2×2 Gauss points (3 on a triangle)
+//!   weighted by `w_k = a_k cos θ_k / d_k²`. The 1/d² peak under a source close to a
+//!   surface, where plain area quadrature errs most, is then exact; only the intensity's
+//!   variation across a piece is sampled. Pieces nearer a sub-source than [`NEAR`] times
+//!   their diameter (wider than about 1/NEAR rad as seen from it) are split into four,
+//!   recursively (up to [`MAX_DEPTH`] levels), so a piece never spans much of the
+//!   distribution.
+//!
+//! * **Shadow edges cut exactly.** Where furniture casts shadows, the shadowed part of a
+//!   floor piece and the lit part of the table top are computed separately, so sampling
+//!   the edge would miss or double a sliver (coherently along an edge parallel to the
+//!   mesh: -2.6e-4 of the flux in a box with one block). A piece whose sample points
+//!   disagree, or whose corners do where an occluder comes near its rays, is split (up to
+//!   [`SHADOW_LEVELS`]); at the last level the edge is located by bisection along the
+//!   piece's sides and the lit part's exact solid angle is taken.
+//!
+//! What is left is the quadrature of the intensity over each piece (a measured table is
+//! piecewise linear, with kinks every few degrees, and far pieces keep 2×2 points: about
+//! 4e-5 of the flux on the demo room's 0.25 m mesh, 3e-6 at 0.12 m) and shadow edges that
+//! are not straight within a last-level piece. tests/radiosity_direct.rs measures both.
+//!
+//! Point illuminance (grid points, the mesh refinement) uses the per-point rule
+//! [`Luminaire::sub_sources`], the most accurate answer for that point; grid points take
+//! no part in the energy balance.
+//!
+//! Cosines are dot products of f64 vectors; no angle is ever taken and then un-taken.
 
 use glam::DVec3;
 use rayon::prelude::*;
 
-use super::form_factor::sample_points;
+use super::form_factor::{clip_front, diameter, sample_points};
 use super::geometry::Geometry;
 use super::luminaire::Luminaire;
-
-/// Most sample points per side of a patch.
-const MAX_SAMPLES: usize = 8;
 
 /// What the direct stage found.
 #[derive(Debug, Clone, PartialEq)]
@@ -74,89 +110,402 @@ pub fn illuminance_at(
     (e, rays)
 }
 
-/// Sample points per side for a patch of diameter `size` at `distance` from the nearest
-/// luminaire.
-fn samples_for(size: f64, distance: f64) -> usize {
-    if distance <= 0.0 {
-        return MAX_SAMPLES;
-    }
-    ((2.0 * size / distance).ceil() as usize).clamp(2, MAX_SAMPLES)
+/// A piece nearer a sub-source than this many of its diameters is split into four.
+pub const NEAR: f64 = 2.0;
+/// Levels of piece splitting near a sub-source at most.
+pub const MAX_DEPTH: u32 = 8;
+/// Extra levels of splitting for pieces a shadow edge crosses (their sample points, or
+/// their corners where an occluder is near, disagree).
+pub const SHADOW_LEVELS: u32 = 3;
+
+/// Sub-sources in one plane across the opening's height, all emitting into one
+/// hemisphere (as seen from each of them).
+#[derive(Debug, Clone)]
+struct Layer {
+    /// Normal of the plane through the layer: the layer emits into its front side.
+    normal: DVec3,
+    /// A point of that plane (the first sub-source).
+    origin: DVec3,
+    /// (position, share of the luminaire's intensity).
+    sources: Vec<(DVec3, f64)>,
 }
 
-/// A quad nearer a luminaire than this many of its diameters is integrated adaptively.
-const NEAR: f64 = 2.0;
-/// Levels of quad splitting at most (4^6 pieces).
-const MAX_DEPTH: u32 = 6;
+/// A luminaire as every patch of the direct stage sees it.
+struct Emitter<'a> {
+    lum: &'a Luminaire,
+    layers: Vec<Layer>,
+}
 
-/// 2×2 Gauss points on `q`, after splitting it into four at its edge midpoints for as long
-/// as a luminaire is nearer than [`NEAR`] of the piece's diameter: the 1/d² peak under a
-/// luminaire close to a surface gets points at its own scale.
-fn adaptive_samples(
-    q: [DVec3; 4],
-    luminaires: &[Luminaire],
-    depth: u32,
-    out: &mut Vec<(DVec3, f64)>,
+/// Distance from `p` to a convex planar polygon with unit normal `n`.
+fn distance_to_polygon(p: DVec3, poly: &[DVec3], n: DVec3) -> f64 {
+    let h = n.dot(p - poly[0]);
+    let q = p - n * h;
+    let k = poly.len();
+    let inside = (0..k).all(|e| {
+        let (a, b) = (poly[e], poly[(e + 1) % k]);
+        n.dot((b - a).cross(q - a)) >= 0.0
+    });
+    if inside {
+        return h.abs();
+    }
+    (0..k)
+        .map(|e| {
+            let (a, b) = (poly[e], poly[(e + 1) % k]);
+            let ab = b - a;
+            let t = if ab.length_squared() > 0.0 {
+                ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            (p - (a + ab * t)).length()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The luminaire's sub-source grids, one per hemisphere (below and above the opening's
+/// plane), each fine enough for the nearest patch facing the luminaire on its side.
+fn emitter<'a>(geom: &Geometry, lum: &'a Luminaire) -> Emitter<'a> {
+    let up = (lum.rotation * DVec3::Z).normalize();
+    let c = lum.position;
+    let mut nearest = [f64::INFINITY; 2];
+    for i in 0..geom.len() {
+        let (poly, n) = (&geom.polys[i], geom.normals[i]);
+        if poly.len() < 3 || n.dot(c - geom.centroids[i]) <= 0.0 {
+            continue;
+        }
+        for (k, side) in [-1.0, 1.0].into_iter().enumerate() {
+            let part = clip_front(poly, c, up * side, geom.diameters_m[i]);
+            if part.len() >= 3 {
+                nearest[k] = nearest[k].min(distance_to_polygon(c, &part, n));
+            }
+        }
+    }
+    let mut layers = Vec::new();
+    for (k, side) in [-1.0, 1.0].into_iter().enumerate() {
+        let grid = if nearest[k].is_finite() {
+            lum.sub_source_grid(lum.grid_counts(nearest[k]))
+        } else {
+            vec![(c, 1.0)]
+        };
+        // The grid lists its cells layer by layer (height outermost).
+        let tol = 1e-9 * lum.opening_size_m().max(1e-9);
+        let mut current: Option<Layer> = None;
+        for (s, share) in grid {
+            match &mut current {
+                Some(l) if (up.dot(s - l.origin)).abs() <= tol => l.sources.push((s, share)),
+                _ => {
+                    layers.extend(current.take());
+                    current = Some(Layer {
+                        normal: up * side,
+                        origin: s,
+                        sources: vec![(s, share)],
+                    });
+                }
+            }
+        }
+        layers.extend(current);
+    }
+    Emitter { lum, layers }
+}
+
+/// Solid angle of the planar polygon `poly` seen from `s`, signed by its orientation
+/// (Van Oosterom–Strackee per fan triangle; the triple product from edge vectors keeps
+/// its digits for small, far pieces).
+fn solid_angle(s: DVec3, poly: &[DVec3]) -> f64 {
+    let a = poly[0] - s;
+    let la = a.length();
+    let mut sum = 0.0;
+    for k in 1..poly.len() - 1 {
+        let (b, c) = (poly[k] - s, poly[k + 1] - s);
+        let triple = a.dot((b - a).cross(c - a));
+        let (lb, lc) = (b.length(), c.length());
+        let den = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+        sum += 2.0 * triple.atan2(den);
+    }
+    sum
+}
+
+/// What one patch gathers: flux (lm), shadow rays, sample points.
+#[derive(Default)]
+struct Gathered {
+    flux_lm: f64,
+    rays: u64,
+    samples: u64,
+}
+
+/// How far [`piece_flux`] may still split a piece.
+#[derive(Debug, Clone, Copy)]
+struct Budget {
+    /// Splits made so far.
+    level: u32,
+    /// Splits left for shadow edges.
+    shadow: u32,
+}
+
+/// Flux from the sub-source at `s` (intensity `share` × the luminaire's) onto the planar
+/// piece `piece` (a triangle or a quad) of patch `i`. The piece is split into four while
+/// the sub-source is nearer than [`NEAR`] of its diameter (up to [`MAX_DEPTH`] levels),
+/// and, when its sample points (and, where an occluder comes near its rays
+/// ([`near_occluder`]), its corners) disagree about the shadow, up to [`SHADOW_LEVELS`]
+/// more levels: the shadow edge's sampling error halves with each.
+#[allow(clippy::too_many_arguments)]
+fn piece_flux(
+    geom: &Geometry,
+    i: usize,
+    lum: &Luminaire,
+    s: DVec3,
+    share: f64,
+    piece: &[DVec3],
+    budget: Budget,
+    out: &mut Gathered,
 ) {
-    let c = (q[0] + q[1] + q[2] + q[3]) * 0.25;
-    let size = super::form_factor::diameter(&q);
-    let d = luminaires
-        .iter()
-        .map(|l| (l.position - c).length() - 0.5 * size)
-        .fold(f64::INFINITY, f64::min);
-    if depth == 0 || d >= NEAR * size {
-        out.extend(sample_points(&q, 2));
+    let size = diameter(piece);
+    let centre = piece.iter().copied().sum::<DVec3>() / piece.len() as f64;
+    let dist = ((centre - s).length() - 0.5 * size).max(0.0);
+    if budget.level < MAX_DEPTH && dist < NEAR * size {
+        let next = Budget {
+            level: budget.level + 1,
+            ..budget
+        };
+        for sub in quarters(piece) {
+            piece_flux(geom, i, lum, s, share, &sub, next, out);
+        }
         return;
     }
-    let m = |a: DVec3, b: DVec3| (a + b) * 0.5;
-    let (m01, m12, m23, m30) = (m(q[0], q[1]), m(q[1], q[2]), m(q[2], q[3]), m(q[3], q[0]));
-    for sub in [
-        [q[0], m01, c, m30],
-        [m01, q[1], m12, c],
-        [c, m12, q[2], m23],
-        [m30, c, m23, q[3]],
-    ] {
-        adaptive_samples(sub, luminaires, depth - 1, out);
+    let n = geom.normals[i];
+    let skip = [i as u32];
+    let (mut num, mut num_open, mut wsum) = (0.0, 0.0, 0.0);
+    let (mut lit, mut dark) = (false, false);
+    let points = sample_points(piece, if piece.len() == 4 { 2 } else { 1 });
+    out.samples += points.len() as u64;
+    for (p, a) in points {
+        let to_src = s - p;
+        let d2 = to_src.length_squared();
+        if d2 <= 0.0 {
+            continue;
+        }
+        let cos = n.dot(to_src) / d2.sqrt();
+        if cos <= 0.0 {
+            continue;
+        }
+        let w = a * cos / d2;
+        wsum += w;
+        let i_cd = lum.intensity_toward_cd(-to_src);
+        if i_cd <= 0.0 {
+            continue;
+        }
+        num_open += w * i_cd;
+        if geom.can_occlude() {
+            out.rays += 1;
+            if geom.blocked(s, p, &skip) {
+                dark = true;
+                continue;
+            }
+        }
+        lit = true;
+        num += w * i_cd;
     }
+    // A straight shadow edge that crosses the piece separates its corners, even where
+    // it slips between the sample points: test them too where an occluder is near.
+    if budget.shadow > 0
+        && geom.can_occlude()
+        && (lit || dark)
+        && !(lit && dark)
+        && near_occluder(geom, i, s, piece)
+    {
+        for &c in piece {
+            out.rays += 1;
+            if geom.blocked(s, c, &skip) {
+                dark = true;
+            } else {
+                lit = true;
+            }
+        }
+    }
+    if budget.shadow > 0 && lit && dark {
+        // A shadow edge crosses the piece, or may: sample its parts separately.
+        let next = Budget {
+            level: budget.level + 1,
+            shadow: budget.shadow - 1,
+        };
+        for sub in quarters(piece) {
+            piece_flux(geom, i, lum, s, share, &sub, next, out);
+        }
+        return;
+    }
+    if wsum <= 0.0 || num_open <= 0.0 {
+        return;
+    }
+    // Out of splits on a shadow edge: cut the piece along the edge where its outline
+    // changes from lit to dark, and take the lit part's exact solid angle.
+    if geom.can_occlude() && (lit && dark || near_occluder(geom, i, s, piece)) {
+        if let Some(part) = lit_part(geom, i, s, piece, &mut out.rays) {
+            if part.len() >= 3 {
+                out.flux_lm += share * solid_angle(s, &part).abs() * (num_open / wsum);
+            }
+            return;
+        }
+    }
+    if num > 0.0 {
+        out.flux_lm += share * solid_angle(s, piece).abs() * (num / wsum);
+    }
+}
+
+/// Bisection steps locating a shadow edge along a piece's side (2^-20 of the side).
+const EDGE_STEPS: u32 = 20;
+
+/// The lit part of `piece` as seen from `s`, when one straight shadow edge crosses it:
+/// the corners' visibility says which two sides the edge crosses, bisection finds where,
+/// and the lit corners with those two points bound the lit part. `None` when the corners
+/// do not show exactly one lit run and one dark run (a shadow corner inside the piece, or
+/// none at all), and an empty polygon when every corner is dark.
+fn lit_part(
+    geom: &Geometry,
+    i: usize,
+    s: DVec3,
+    piece: &[DVec3],
+    rays: &mut u64,
+) -> Option<Vec<DVec3>> {
+    let skip = [i as u32];
+    let mut open = |p: DVec3| {
+        *rays += 1;
+        !geom.blocked(s, p, &skip)
+    };
+    let k = piece.len();
+    let vis: Vec<bool> = piece.iter().map(|&c| open(c)).collect();
+    let changes = (0..k).filter(|&e| vis[e] != vis[(e + 1) % k]).count();
+    if changes == 0 {
+        return if vis[0] { None } else { Some(Vec::new()) };
+    }
+    if changes != 2 {
+        return None;
+    }
+    let mut out = Vec::with_capacity(k + 2);
+    for e in 0..k {
+        let (a, b) = (piece[e], piece[(e + 1) % k]);
+        if vis[e] {
+            out.push(a);
+        }
+        if vis[e] != vis[(e + 1) % k] {
+            // Bisect for the change, keeping `lo` on a's side.
+            let (mut lo, mut hi) = (0.0, 1.0);
+            for _ in 0..EDGE_STEPS {
+                let mid = 0.5 * (lo + hi);
+                if open(a + (b - a) * mid) == vis[e] {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            out.push(a + (b - a) * (0.5 * (lo + hi)));
+        }
+    }
+    Some(out)
+}
+
+/// Whether an occluder comes near the bundle of rays from `s` to `piece` (a capsule of the
+/// piece's radius around the segment to its centre): then a shadow edge may cross the
+/// piece although its sample points agree. Conservative; it costs only the corner rays
+/// of [`piece_flux`] where it says yes (an object standing on the piece, such as a
+/// backrest on a seat, must count, so the capsule runs all the way to the piece).
+fn near_occluder(geom: &Geometry, i: usize, s: DVec3, piece: &[DVec3]) -> bool {
+    let Some(bvh) = &geom.bvh else {
+        return false;
+    };
+    let centre = piece.iter().copied().sum::<DVec3>() / piece.len() as f64;
+    bvh.near_segment(s, centre, 0.5 * diameter(piece), &[i as u32])
+}
+
+/// A quad split at its edge midpoints and centre, or a triangle at its edge midpoints.
+fn quarters(piece: &[DVec3]) -> Vec<Vec<DVec3>> {
+    let m = |a: DVec3, b: DVec3| (a + b) * 0.5;
+    if piece.len() == 4 {
+        let q = piece;
+        let c = (q[0] + q[1] + q[2] + q[3]) * 0.25;
+        let (m01, m12, m23, m30) = (m(q[0], q[1]), m(q[1], q[2]), m(q[2], q[3]), m(q[3], q[0]));
+        vec![
+            vec![q[0], m01, c, m30],
+            vec![m01, q[1], m12, c],
+            vec![c, m12, q[2], m23],
+            vec![m30, c, m23, q[3]],
+        ]
+    } else {
+        let t = piece;
+        let (m01, m12, m20) = (m(t[0], t[1]), m(t[1], t[2]), m(t[2], t[0]));
+        vec![
+            vec![t[0], m01, m20],
+            vec![m01, t[1], m12],
+            vec![m20, m12, t[2]],
+            vec![m01, m12, m20],
+        ]
+    }
+}
+
+/// Everything patch `i` receives from the emitters.
+fn gather(geom: &Geometry, i: usize, emitters: &[Emitter]) -> Gathered {
+    let mut out = Gathered::default();
+    let (poly, n) = (&geom.polys[i], geom.normals[i]);
+    if poly.len() < 3 {
+        return out;
+    }
+    let size = geom.diameters_m[i];
+    for em in emitters {
+        for layer in &em.layers {
+            let part = clip_front(poly, layer.origin, layer.normal, size);
+            if part.len() < 3 {
+                continue;
+            }
+            // Quads stay whole; anything else is fanned into triangles.
+            let pieces: Vec<Vec<DVec3>> = if part.len() == 4 {
+                vec![part.clone()]
+            } else {
+                (1..part.len() - 1)
+                    .map(|k| vec![part[0], part[k], part[k + 1]])
+                    .collect()
+            };
+            for &(s, share) in &layer.sources {
+                if n.dot(s - part[0]) <= 0.0 {
+                    continue;
+                }
+                for piece in &pieces {
+                    piece_flux(
+                        geom,
+                        i,
+                        em.lum,
+                        s,
+                        share,
+                        piece,
+                        Budget {
+                            level: 0,
+                            shadow: SHADOW_LEVELS,
+                        },
+                        &mut out,
+                    );
+                }
+            }
+        }
+    }
+    out
 }
 
 /// Run the direct stage over every patch (in parallel; results in patch order).
 pub fn direct(geom: &Geometry, luminaires: &[Luminaire]) -> Direct {
-    let per_patch: Vec<(f64, u64, u64)> = (0..geom.len())
+    let emitters: Vec<Emitter> = luminaires.iter().map(|l| emitter(geom, l)).collect();
+    let per_patch: Vec<Gathered> = (0..geom.len())
         .into_par_iter()
-        .map(|i| {
-            let size = geom.diameters_m[i];
-            let c = geom.centroids[i];
-            let nearest = luminaires
-                .iter()
-                .map(|l| (l.position - c).length() - 0.5 * size)
-                .fold(f64::INFINITY, f64::min);
-            let poly = &geom.polys[i];
-            let pts = if poly.len() == 4 && nearest < NEAR * size {
-                let mut out = Vec::new();
-                let q = [poly[0], poly[1], poly[2], poly[3]];
-                adaptive_samples(q, luminaires, MAX_DEPTH, &mut out);
-                out
-            } else {
-                sample_points(poly, samples_for(size, nearest))
-            };
-            let (mut sum, mut wsum, mut rays) = (0.0, 0.0, 0);
-            for &(p, w) in &pts {
-                let (e, r) = illuminance_at(geom, luminaires, p, geom.normals[i], &[i as u32]);
-                sum += w * e;
-                wsum += w;
-                rays += r;
-            }
-            let lux = if wsum > 0.0 { sum / wsum } else { 0.0 };
-            (lux, rays, pts.len() as u64)
-        })
+        .map(|i| gather(geom, i, &emitters))
         .collect();
-    let lux: Vec<f64> = per_patch.iter().map(|x| x.0).collect();
+    let lux: Vec<f64> = per_patch
+        .iter()
+        .zip(&geom.areas_m2)
+        .map(|(g, &a)| if a > 0.0 { g.flux_lm / a } else { 0.0 })
+        .collect();
     let incident_lm = lux.iter().zip(&geom.areas_m2).map(|(e, a)| e * a).sum();
     Direct {
         lux,
         emitted_lm: luminaires.iter().map(|l| l.flux_lm()).sum(),
         incident_lm,
-        rays: per_patch.iter().map(|x| x.1).sum(),
-        samples: per_patch.iter().map(|x| x.2).sum(),
+        rays: per_patch.iter().map(|x| x.rays).sum(),
+        samples: per_patch.iter().map(|x| x.samples).sum(),
     }
 }

@@ -5,13 +5,31 @@ use std::sync::Arc;
 use glam::{DMat3, DVec3};
 
 use super::form_factor::gauss_legendre;
-use crate::photometry::{IntensityModel, direction_to_c_gamma};
+use crate::photometry::{IntensityModel, LuminousShape, direction_to_c_gamma};
 
 /// Below this many opening sizes a luminaire is split into sub-sources (the five-times rule:
 /// the point-source law errs by about 1% at five times the opening's size).
 pub const FIVE_TIMES: f64 = 5.0;
 /// At most this many sub-sources per axis of the opening.
 const MAX_SPLIT: usize = 16;
+/// At most this many sub-sources in all: nearer than the five-times rule can then honour,
+/// the cells grow (equally on every axis) until the grid fits. The near field of a real
+/// luminaire is not what its far-field distribution says anyway, and the direct stage's
+/// cost is proportional to this count for every receiver that sees the grid.
+pub const MAX_SUB_SOURCES: usize = 64;
+
+/// The outline of the luminous opening across its height, which decides which cells of
+/// the sub-source grid lie inside it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OpeningKind {
+    /// A rectangle or a box: every cell.
+    Rectangular,
+    /// An ellipse or a vertical (elliptic) cylinder: cells whose centre is inside the
+    /// ellipse.
+    Elliptic,
+    /// An ellipsoid: cells whose centre is inside it.
+    Ellipsoidal,
+}
 
 /// A luminaire in the scene.
 #[derive(Clone)]
@@ -26,6 +44,11 @@ pub struct Luminaire {
     pub flux_scale: f64,
     /// Luminous opening (length along C0, width along C90), m; (0, 0) for a point.
     pub opening_m: (f64, f64),
+    /// Height of the luminous opening (along the luminaire's z), m: a box, cylinder or
+    /// ellipsoid emits from its sides too; 0 for a flat opening.
+    pub opening_height_m: f64,
+    /// Which cells of the sub-source grid lie inside the opening.
+    pub opening_kind: OpeningKind,
 }
 
 impl std::fmt::Debug for Luminaire {
@@ -36,25 +59,39 @@ impl std::fmt::Debug for Luminaire {
             .field("rotation", &self.rotation)
             .field("flux_scale", &self.flux_scale)
             .field("opening_m", &self.opening_m)
+            .field("opening_height_m", &self.opening_height_m)
+            .field("opening_kind", &self.opening_kind)
             .finish()
     }
 }
 
 impl Luminaire {
-    /// A luminaire with the opening its file declares.
+    /// A luminaire with the opening its file declares (its photometric centre at the
+    /// centre of the opening's bounding box, as LM-63 and EULUMDAT place it).
     pub fn new(
         model: Arc<dyn IntensityModel>,
         position: DVec3,
         rotation: DMat3,
         flux_scale: f64,
     ) -> Self {
-        let (l, w, _) = model.info().luminous_shape.extent_m();
+        let shape = &model.info().luminous_shape;
+        let (l, w, h) = shape.extent_m();
+        let opening_kind = match shape {
+            LuminousShape::Ellipse { .. } | LuminousShape::VerticalCylinder { .. } => {
+                OpeningKind::Elliptic
+            }
+            LuminousShape::Ellipsoid { .. } => OpeningKind::Ellipsoidal,
+            _ => OpeningKind::Rectangular,
+        };
+        let size = |x: f64| if x.is_finite() { x.max(0.0) } else { 0.0 };
         Luminaire {
             model,
             position,
             rotation,
             flux_scale,
-            opening_m: (l.max(0.0), w.max(0.0)),
+            opening_m: (size(l), size(w)),
+            opening_height_m: size(h),
+            opening_kind,
         }
     }
 
@@ -90,36 +127,107 @@ impl Luminaire {
     }
 
     /// The point sources that stand for this luminaire seen from `distance_m`: itself, or,
-    /// nearer than five times its opening, a grid over the opening (in the luminaire's
-    /// C0/C90 plane), each with an equal share of the intensity. Returns (position,
-    /// share).
+    /// nearer than five times its opening, the grid of [`Luminaire::grid_counts`] over
+    /// the opening (length, width and height), each with an equal share of the intensity.
+    /// Returns (position, share); the shares sum to 1.
+    ///
+    /// This is the rule for one receiving point (grid points, mesh refinement). The direct
+    /// stage's patch fluxes use one grid per luminaire and hemisphere instead, so that
+    /// every patch sees the same emitter and the fluxes add up to what it emits.
     pub fn sub_sources(&self, distance_m: f64) -> Vec<(DVec3, f64)> {
-        let (l, w) = self.opening_m;
-        let split = |size: f64| -> usize {
-            if size <= 0.0 || distance_m >= FIVE_TIMES * size {
-                1
-            } else {
-                ((FIVE_TIMES * size / distance_m.max(1e-12)).ceil() as usize).clamp(1, MAX_SPLIT)
-            }
+        self.sub_source_grid(self.grid_counts(distance_m))
+    }
+
+    /// Cells per axis (length, width, height) for receivers `distance_m` away: cells no
+    /// larger than `distance_m / FIVE_TIMES`, at most [`MAX_SPLIT`] per axis and
+    /// [`MAX_SUB_SOURCES`] in all (the cells then grow alike on every axis until they
+    /// fit). An axis of zero size gets one cell.
+    pub fn grid_counts(&self, distance_m: f64) -> [usize; 3] {
+        let sizes = [self.opening_m.0, self.opening_m.1, self.opening_height_m];
+        let counts_for = |cell: f64| -> [usize; 3] {
+            sizes.map(|s| {
+                if s <= 0.0 || cell.is_nan() || cell >= s {
+                    1
+                } else {
+                    ((s / cell).ceil() as usize).clamp(1, MAX_SPLIT)
+                }
+            })
         };
-        let (nl, nw) = (split(l), split(w));
-        if nl == 1 && nw == 1 {
+        let mut cell = distance_m.max(0.0) / FIVE_TIMES;
+        let largest = sizes.iter().fold(0.0f64, |a, &b| a.max(b));
+        if largest <= 0.0 {
+            return [1, 1, 1];
+        }
+        // Never finer than MAX_SPLIT cells on the largest axis.
+        cell = cell.max(largest / MAX_SPLIT as f64);
+        loop {
+            let n = counts_for(cell);
+            if n[0] * n[1] * n[2] <= MAX_SUB_SOURCES {
+                return n;
+            }
+            cell *= 1.03;
+        }
+    }
+
+    /// The centres of an `n[0] × n[1] × n[2]` grid of cells over the opening's bounding
+    /// box (luminaire frame: length along C0, width along C90, height along z, centred on
+    /// the photometric centre), keeping the cells whose centre lies inside the opening's
+    /// outline; each kept cell has an equal share. Returns (world position, share).
+    pub fn sub_source_grid(&self, n: [usize; 3]) -> Vec<(DVec3, f64)> {
+        let n = n.map(|k| k.max(1));
+        if n == [1, 1, 1] {
             return vec![(self.position, 1.0)];
         }
-        let share = 1.0 / (nl * nw) as f64;
-        let mut out = Vec::with_capacity(nl * nw);
-        for a in 0..nl {
-            for b in 0..nw {
-                let x = ((a as f64 + 0.5) / nl as f64 - 0.5) * l;
-                let y = ((b as f64 + 0.5) / nw as f64 - 0.5) * w;
-                out.push((self.position + self.rotation * DVec3::new(x, y, 0.0), share));
+        let sizes = [self.opening_m.0, self.opening_m.1, self.opening_height_m];
+        let at = |k: usize, axis: usize| ((k as f64 + 0.5) / n[axis] as f64 - 0.5) * sizes[axis];
+        let half = |axis: usize| 0.5 * sizes[axis];
+        let inside = |x: f64, y: f64, z: f64| -> bool {
+            let q = |v: f64, axis: usize| {
+                if half(axis) > 0.0 {
+                    (v / half(axis)).powi(2)
+                } else {
+                    0.0
+                }
+            };
+            match self.opening_kind {
+                OpeningKind::Rectangular => true,
+                OpeningKind::Elliptic => q(x, 0) + q(y, 1) <= 1.0,
+                OpeningKind::Ellipsoidal => q(x, 0) + q(y, 1) + q(z, 2) <= 1.0,
+            }
+        };
+        let mut local = Vec::with_capacity(n[0] * n[1] * n[2]);
+        for c in 0..n[2] {
+            for a in 0..n[0] {
+                for b in 0..n[1] {
+                    let (x, y, z) = (at(a, 0), at(b, 1), at(c, 2));
+                    if inside(x, y, z) {
+                        local.push(DVec3::new(x, y, z));
+                    }
+                }
             }
         }
-        out
+        if local.is_empty() {
+            return vec![(self.position, 1.0)];
+        }
+        let share = 1.0 / local.len() as f64;
+        local
+            .into_iter()
+            .map(|v| (self.position + self.rotation * v, share))
+            .collect()
     }
 
     /// The largest side of the opening, m.
     pub fn opening_size_m(&self) -> f64 {
-        self.opening_m.0.max(self.opening_m.1)
+        self.opening_m
+            .0
+            .max(self.opening_m.1)
+            .max(self.opening_height_m)
+    }
+
+    /// Distance from `p` to the opening's bounding box, m (0 inside it).
+    pub fn distance_to_opening_m(&self, p: DVec3) -> f64 {
+        let local = self.rotation.transpose() * (p - self.position);
+        let half = DVec3::new(self.opening_m.0, self.opening_m.1, self.opening_height_m) * 0.5;
+        (local.abs() - half).max(DVec3::ZERO).length()
     }
 }
