@@ -6,6 +6,8 @@ mod fit;
 mod formats_gonio;
 mod formats_ies;
 mod formats_ldt;
+mod hierarchy;
+mod mesh;
 mod photometry;
 mod plot;
 mod radiosity;
