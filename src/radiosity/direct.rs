@@ -338,13 +338,14 @@ fn piece_flux(
     }
     // Out of splits on a shadow edge: cut the piece along the edge where its outline
     // changes from lit to dark, and take the lit part's exact solid angle.
-    if geom.can_occlude() && (lit && dark || near_occluder(geom, i, s, piece)) {
-        if let Some(part) = lit_part(geom, i, s, piece, &mut out.rays) {
-            if part.len() >= 3 {
-                out.flux_lm += share * solid_angle(s, &part).abs() * (num_open / wsum);
-            }
-            return;
+    if geom.can_occlude()
+        && (lit && dark || near_occluder(geom, i, s, piece))
+        && let Some(part) = lit_part(geom, i, s, piece, &mut out.rays)
+    {
+        if part.len() >= 3 {
+            out.flux_lm += share * solid_angle(s, &part).abs() * (num_open / wsum);
         }
+        return;
     }
     if num > 0.0 {
         out.flux_lm += share * solid_angle(s, piece).abs() * (num / wsum);
