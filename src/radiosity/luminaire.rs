@@ -223,11 +223,4 @@ impl Luminaire {
             .max(self.opening_m.1)
             .max(self.opening_height_m)
     }
-
-    /// Distance from `p` to the opening's bounding box, m (0 inside it).
-    pub fn distance_to_opening_m(&self, p: DVec3) -> f64 {
-        let local = self.rotation.transpose() * (p - self.position);
-        let half = DVec3::new(self.opening_m.0, self.opening_m.1, self.opening_height_m) * 0.5;
-        (local.abs() - half).max(DVec3::ZERO).length()
-    }
 }
