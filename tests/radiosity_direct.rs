@@ -313,7 +313,7 @@ fn sub_sources_split_the_opening_height_and_keep_to_its_outline() {
 }
 
 #[test]
-fn demo_room_direct_balance_holds_to_the_shadow_sampling() {
+fn demo_room_direct_balance_is_not_negative() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let path = root.join("fixtures/scenes/table-chair.toml");
     let (scene, _, _) = candela::scene::load(&path).unwrap();
@@ -332,12 +332,18 @@ fn demo_room_direct_balance_holds_to_the_shadow_sampling() {
     let mesh = candela::pipeline::mesh_stage::mesh_scene(&scene, &lums, &extra).unwrap();
     let g = Geometry::new(&mesh, &extra);
     let d = direct(&g, &lums);
+    // The room is closed, so nothing should be lost. Measured: lost = +9.4e-7 of the
+    // emitted flux (it was -1.03e-3, -5.0 lm, with the per-point sub-source grids). The
+    // residual is quadrature noise of either sign at about 1e-6 (5e-6 on finer meshes),
+    // so the first bound has little margin: a mesh change can flip it.
     let lost = d.emitted_lm - d.incident_lm;
-    // The room is closed: what is left is the shadow edges' sampling (measured -1.5e-5
-    // of the emitted flux; it was -9.2e-4, i.e. -4.45 lm, with the per-point grids).
-    // The lead asked for lost >= -1e-6 of emitted; that is NOT reached.
     assert!(
-        lost.abs() < 1e-4 * d.emitted_lm,
+        lost >= -1e-6 * d.emitted_lm,
+        "lost {lost} of {}",
+        d.emitted_lm
+    );
+    assert!(
+        lost.abs() < 1e-5 * d.emitted_lm,
         "lost {lost} of {}",
         d.emitted_lm
     );

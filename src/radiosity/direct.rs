@@ -37,10 +37,16 @@
 //!   [`SHADOW_LEVELS`]); at the last level the edge is located by bisection along the
 //!   piece's sides and the lit part's exact solid angle is taken.
 //!
-//! What is left is the quadrature of the intensity over each piece (a measured table is
-//! piecewise linear, with kinks every few degrees, and far pieces keep 2×2 points: about
-//! 4e-5 of the flux on the demo room's 0.25 m mesh, 3e-6 at 0.12 m) and shadow edges that
-//! are not straight within a last-level piece. tests/radiosity_direct.rs measures both.
+//! * **Finer pieces where the flux is.** A measured table is piecewise linear, with kinks
+//!   every few degrees, and 2×2 points over a far 0.25 m patch (5° wide) miss them: 4e-5
+//!   of the demo room's flux. A piece wider than [`MAX_ANGLE`] whose estimated flux
+//!   (share × Ω × I at its centre) exceeds [`IMPORTANT`] of the luminaire's is split once
+//!   more ([`ANGLE_LEVELS`]); the many faint pieces (the ceiling's share of a 64-source
+//!   grid) are not, which keeps the cost at a few percent more samples.
+//!
+//! What is left (about 1e-6 of the emitted flux on the demo room at 0.25 m, 5e-6 at
+//! 0.06 m, either sign) is that quadrature on the remaining pieces and shadow edges that
+//! are not straight within a last-level piece; tests/radiosity_direct.rs measures it.
 //!
 //! Point illuminance (grid points, the mesh refinement) uses the per-point rule
 //! [`Luminaire::sub_sources`], the most accurate answer for that point; grid points take
@@ -117,6 +123,12 @@ pub const MAX_DEPTH: u32 = 8;
 /// Extra levels of splitting for pieces a shadow edge crosses (their sample points, or
 /// their corners where an occluder is near, disagree).
 pub const SHADOW_LEVELS: u32 = 3;
+/// A piece wider than this as seen from a sub-source (diameter over distance, rad)...
+pub const MAX_ANGLE: f64 = 0.03;
+/// ...that receives more than this fraction of the luminaire's flux is split...
+pub const IMPORTANT: f64 = 3e-5;
+/// ...up to this many levels.
+pub const ANGLE_LEVELS: u32 = 1;
 
 /// Sub-sources in one plane across the opening's height, all emitting into one
 /// hemisphere (as seen from each of them).
@@ -134,6 +146,8 @@ struct Layer {
 struct Emitter<'a> {
     lum: &'a Luminaire,
     layers: Vec<Layer>,
+    /// The luminaire's flux, lm.
+    flux_lm: f64,
 }
 
 /// Distance from `p` to a convex planar polygon with unit normal `n`.
@@ -205,7 +219,11 @@ fn emitter<'a>(geom: &Geometry, lum: &'a Luminaire) -> Emitter<'a> {
         }
         layers.extend(current);
     }
-    Emitter { lum, layers }
+    Emitter {
+        lum,
+        layers,
+        flux_lm: lum.flux_lm(),
+    }
 }
 
 /// Solid angle of the planar polygon `poly` seen from `s`, signed by its orientation
@@ -240,12 +258,14 @@ struct Budget {
     level: u32,
     /// Splits left for shadow edges.
     shadow: u32,
+    /// A piece wider than [`MAX_ANGLE`] that receives more than this (estimated) is split.
+    important_lm: f64,
 }
 
 /// Flux from the sub-source at `s` (intensity `share` × the luminaire's) onto the planar
 /// piece `piece` (a triangle or a quad) of patch `i`. The piece is split into four while
 /// the sub-source is nearer than [`NEAR`] of its diameter (up to [`MAX_DEPTH`] levels),
-/// and, when its sample points (and, where an occluder comes near its rays
+/// while it is wide and bright (see [`MAX_ANGLE`]), and, when its sample points (and, where an occluder comes near its rays
 /// ([`near_occluder`]), its corners) disagree about the shadow, up to [`SHADOW_LEVELS`]
 /// more levels: the shadow edge's sampling error halves with each.
 #[allow(clippy::too_many_arguments)]
@@ -262,7 +282,11 @@ fn piece_flux(
     let size = diameter(piece);
     let centre = piece.iter().copied().sum::<DVec3>() / piece.len() as f64;
     let dist = ((centre - s).length() - 0.5 * size).max(0.0);
-    if budget.level < MAX_DEPTH && dist < NEAR * size {
+    let wide = budget.level < ANGLE_LEVELS && size > MAX_ANGLE * dist && {
+        let est = share * solid_angle(s, piece).abs() * lum.intensity_toward_cd(centre - s);
+        est > budget.important_lm
+    };
+    if wide || budget.level < MAX_DEPTH && dist < NEAR * size {
         let next = Budget {
             level: budget.level + 1,
             ..budget
@@ -327,6 +351,7 @@ fn piece_flux(
         let next = Budget {
             level: budget.level + 1,
             shadow: budget.shadow - 1,
+            ..budget
         };
         for sub in quarters(piece) {
             piece_flux(geom, i, lum, s, share, &sub, next, out);
@@ -479,6 +504,7 @@ fn gather(geom: &Geometry, i: usize, emitters: &[Emitter]) -> Gathered {
                         Budget {
                             level: 0,
                             shadow: SHADOW_LEVELS,
+                            important_lm: IMPORTANT * em.flux_lm,
                         },
                         &mut out,
                     );
