@@ -3,7 +3,7 @@
 //! against run time for each solver (estimated error from the log, true error against a
 //! conjugate-gradient solution converged to 1e-7, or at 40k patches, where the dense matrix
 //! needs 13 GB, against the hierarchy at a hundredth of its default tolerance;
-//! `CANDELA_BENCH_NO_REF=1` skips that).
+//! `CANDELA_BENCH_NO_REF=1` skips the reference, so `peak_MB` is the solver's own).
 //!
 //! Solvers: `CANDELA_BENCH_SOLVERS=hierarchical,cg,progressive` (the default, in that
 //! order); scene: `CANDELA_BENCH_SCENE=empty-box.toml` (a file in fixtures/scenes).
@@ -126,8 +126,8 @@ fn main() {
         // solution to about 0.2% where both can be run).
         let fits = n * n * 8 <= (1usize << 30);
         let reference_tolerance = 0.01 * candela::radiosity::hierarchy::DEFAULT_TOLERANCE;
-        let reference: Option<Vec<f64>> = (fits || std::env::var("CANDELA_BENCH_NO_REF").is_err())
-            .then(|| {
+        let reference: Option<Vec<f64>> =
+            std::env::var("CANDELA_BENCH_NO_REF").is_err().then(|| {
                 let opts = SolveOptions {
                     solver: if fits {
                         Solver::ConjugateGradient
