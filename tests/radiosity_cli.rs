@@ -275,3 +275,48 @@ fn render_dump_feeds_solve_from() {
     let fresh = json(&d, &["solve", &s, "-o", "fresh.csv", "--json"]);
     assert_eq!(from["grids"], fresh["grids"]);
 }
+
+#[test]
+fn tolerance_trades_links_for_accuracy() {
+    let d = test_dir("solve-tolerance");
+    let s = scene(
+        &d,
+        "[room]\nsize = [4.0, 5.0, 3.0]\n[[object]]\nbuiltin = \"table\"\nposition = [2.0, 2.5, 0.0]\n[[grid]]\nname = \"work\"\nheight = 0.8\ncount = [8, 10]\n[mesh]\npatch_size = 0.15\n",
+    );
+    let run = |t: &str| {
+        json(
+            &d,
+            &[
+                "solve",
+                &s,
+                "--solver",
+                "hierarchical",
+                "--tolerance",
+                t,
+                "--json",
+            ],
+        )
+    };
+    let (coarse, fine, dense) = (
+        run("1e-2"),
+        run("1e-4"),
+        json(&d, &["solve", &s, "--solver", "cg", "--json"]),
+    );
+    let links = |v: &serde_json::Value| v["work"]["links"].as_u64().unwrap();
+    assert!(
+        links(&coarse) < links(&fine),
+        "{} vs {}",
+        links(&coarse),
+        links(&fine)
+    );
+    assert_eq!(links(&dense), 0);
+    let avg = |v: &serde_json::Value| v["grids"][0]["average_lux"].as_f64().unwrap();
+    for v in [&coarse, &fine] {
+        let e = (avg(v) / avg(&dense) - 1.0).abs();
+        assert!(e < 5e-3, "{} vs {}", avg(v), avg(&dense));
+    }
+    assert!((avg(&fine) - avg(&dense)).abs() <= (avg(&coarse) - avg(&dense)).abs() + 1e-9);
+    let bad = candela_in(&d, &["solve", &s, "--tolerance", "nan"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--tolerance"));
+}

@@ -53,6 +53,10 @@ pub struct Args {
     /// `hierarchical` or `progressive`.
     #[arg(long)]
     pub solver: Option<String>,
+    /// The hierarchical solver's link tolerance: accepted error per link relative to the
+    /// room's mean irradiance (default 1e-3; smaller is closer to the dense matrix, slower).
+    #[arg(long, value_name = "X")]
+    pub tolerance: Option<f64>,
     /// Write the stage dumps into this folder.
     #[arg(long)]
     pub dump: Option<PathBuf>,
@@ -137,6 +141,15 @@ fn run_inner(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         args.solver.as_deref().or(scene.solve.solver.as_deref()),
     )
     .map_err(CliError::usage)?;
+    let hierarchy_tolerance = match args.tolerance {
+        None => crate::radiosity::hierarchy::DEFAULT_TOLERANCE,
+        Some(x) if x.is_finite() && x >= 0.0 => x,
+        Some(x) => {
+            return Err(CliError::usage(format!(
+                "--tolerance {x}: expected a finite number >= 0, e.g. 1e-3"
+            )));
+        }
+    };
     let grid_name = match (&args.grid, &args.output) {
         (Some(n), _) => {
             if scene.grid(n).is_none() {
@@ -219,6 +232,7 @@ fn run_inner(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     let opts = SolveOptions {
         solver,
         stop,
+        hierarchy_tolerance,
         ..Default::default()
     };
     let rad = solve(&geom, &rho, &d, &opts, None).map_err(|e| CliError::in_file(&args.scene, e))?;
