@@ -36,6 +36,9 @@ pub struct Args {
     /// cg, hierarchical or progressive (default: the scene's `[solve] solver`, else auto).
     #[arg(long, value_name = "NAME")]
     pub solver: Option<String>,
+    /// The hierarchical solver's link tolerance (default 1e-3; see `solve --tolerance`).
+    #[arg(long, value_name = "X")]
+    pub tolerance: Option<f64>,
     /// The view to render (a `[[view]]` name; default the first).
     #[arg(long, value_name = "NAME")]
     pub view: Option<String>,
@@ -82,6 +85,13 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     if args.every == Some(0) {
         return Err(CliError::usage("--every must be at least 1"));
     }
+    if let Some(x) = args.tolerance
+        && !(x.is_finite() && x >= 0.0)
+    {
+        return Err(CliError::usage(format!(
+            "--tolerance {x}: expected a finite number >= 0, e.g. 1e-3"
+        )));
+    }
     let req = RenderRequest {
         scene: args.scene.clone(),
         output: args.output.clone(),
@@ -90,6 +100,7 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         stop: args.stop.clone(),
         every: args.every,
         solver: args.solver.clone(),
+        tolerance: args.tolerance,
         view: args.view.clone(),
         false_color: args.false_color,
         exposure: match (args.false_color, exposure_value) {

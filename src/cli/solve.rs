@@ -242,7 +242,14 @@ fn run_inner(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     let mut grids: Vec<(String, Vec<GridValue>)> = Vec::new();
     let mut grid_rays = 0;
     for g in &scene.grids {
-        let (vals, rays) = grid::illuminance(&geom, &luminaires, &rad, &g.points(), g.normal());
+        let (vals, rays) = grid::illuminance_with(
+            &geom,
+            &luminaires,
+            &rad,
+            &g.points(),
+            g.normal(),
+            hierarchy_tolerance,
+        );
         grid_rays += rays;
         grids.push((g.name.clone(), vals));
     }

@@ -83,6 +83,7 @@ pub fn run(dir: &Path, quiet: bool) -> Result<(RenderOutcome, Vec<PathBuf>), Pip
         stop: None,
         every: None,
         solver: None,
+        tolerance: None,
         view: None,
         false_color: None,
         exposure: Exposure::Auto,

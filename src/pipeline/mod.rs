@@ -37,8 +37,12 @@ pub struct RenderRequest {
     pub from: Option<PathBuf>,
     /// Stop rule text (default [`DEFAULT_RENDER_STOP`], or the scene's `[solve] stop`).
     pub stop: Option<String>,
-    /// Solver: `auto`, `progressive` or `conjugate-gradient` (default: the scene's, else auto).
+    /// Solver: `auto`, `cg`, `hierarchical` or `progressive` (default: the scene's, else
+    /// auto).
     pub solver: Option<String>,
+    /// The hierarchical solver's link tolerance (default
+    /// [`crate::radiosity::hierarchy::DEFAULT_TOLERANCE`]).
+    pub tolerance: Option<f64>,
     /// Checkpoint period, iterations.
     pub every: Option<usize>,
     /// View name.

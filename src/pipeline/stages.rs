@@ -246,6 +246,9 @@ pub fn render(req: &RenderRequest) -> Result<RenderOutcome, PipelineError> {
             let opts = radiosity::SolveOptions {
                 stop: rule.clone(),
                 solver,
+                hierarchy_tolerance: req
+                    .tolerance
+                    .unwrap_or(radiosity::hierarchy::DEFAULT_TOLERANCE),
                 ..Default::default()
             };
             pb.set_message("solving");

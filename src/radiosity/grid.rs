@@ -35,13 +35,26 @@ pub struct GridValue {
 
 /// Illuminance at `points`, all with unit normal `normal`, and the rays cast. Above
 /// [`DENSE_MAX_PATCHES`] the reflected part is gathered through the patch trees
-/// ([`crate::radiosity::hierarchy::points`]), as the solve's couplings are.
+/// ([`crate::radiosity::hierarchy::points`]) at the default tolerance, as the solve's
+/// couplings are.
 pub fn illuminance(
     geom: &Geometry,
     luminaires: &[Luminaire],
     rad: &Radiosity,
     points: &[DVec3],
     normal: DVec3,
+) -> (Vec<GridValue>, u64) {
+    illuminance_with(geom, luminaires, rad, points, normal, DEFAULT_TOLERANCE)
+}
+
+/// [`illuminance`] with the hierarchy's tolerance τ (`solve --tolerance`).
+pub fn illuminance_with(
+    geom: &Geometry,
+    luminaires: &[Luminaire],
+    rad: &Radiosity,
+    points: &[DVec3],
+    normal: DVec3,
+    tolerance: f64,
 ) -> (Vec<GridValue>, u64) {
     let m_lum: Vec<f64> = rad.exitance.iter().map(luminous).collect();
     let tree = (geom.len() > DENSE_MAX_PATCHES).then(|| {
@@ -64,9 +77,7 @@ pub fn illuminance(
             let (direct_lux, rays) = illuminance_at(geom, luminaires, p, normal, &[]);
             let leaf = |j: usize| patch_share(geom, &m_lum, p, normal, j);
             let (ind, more) = match &tree {
-                Some((tree, ex)) => {
-                    reflected_at(geom, tree, ex, DEFAULT_TOLERANCE, p, normal, &leaf)
-                }
+                Some((tree, ex)) => reflected_at(geom, tree, ex, tolerance, p, normal, &leaf),
                 None => (0..geom.len()).fold((0.0, 0), |(e, r), j| {
                     let (de, dr) = leaf(j);
                     (e + de, r + dr)

@@ -192,6 +192,7 @@ fn demo_request(dir: &Path, stop: &str, every: Option<usize>) -> RenderRequest {
         stop: Some(stop.into()),
         every,
         solver: None,
+        tolerance: None,
         view: None,
         false_color: None,
         exposure: Exposure::Auto,
