@@ -320,3 +320,60 @@ fn tolerance_trades_links_for_accuracy() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--tolerance"));
 }
+
+#[test]
+fn solve_dump_feeds_render_from() {
+    let d = test_dir("solve-dump-feeds-render");
+    let room = "[room]\nsize = [4.0, 5.0, 3.0]\nreflectance = { floor = 0.0, walls = 0.5, ceiling = 0.7 }\n[[object]]\nbuiltin = \"table\"\nposition = [2.0, 2.5, 0.0]\n[camera]\nposition = [3.6, 0.4, 1.7]\nlook_at = [2.0, 2.3, 0.5]\nfov_deg = 60\nsize = [64, 48]\n";
+    let s = scene(&d, &format!("{room}[mesh]\npatch_size = 0.5\n"));
+    let ok = |args: &[&str]| {
+        let out = candela_in(&d, args);
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    };
+    // The same solve twice, once dumped by each command (a black floor: its illuminance
+    // comes from direct.csv).
+    ok(&["solve", &s, "--stop", "error:0.01%", "--dump", "s"]);
+    ok(&[
+        "render",
+        &s,
+        "--stop",
+        "error:0.01%",
+        "-o",
+        "r.png",
+        "--dump",
+        "r",
+        "-q",
+    ]);
+    for (out, from) in [("from-s.png", "s"), ("from-r.png", "r")] {
+        ok(&["render", &s, "--from", from, "-o", out, "-q"]);
+    }
+    for (out, from) in [("fc-s.png", "s"), ("fc-r.png", "r")] {
+        let args = [
+            "render",
+            &s,
+            "--from",
+            from,
+            "-o",
+            out,
+            "--false-color",
+            "illuminance",
+            "-q",
+        ];
+        ok(&args);
+    }
+    let read = |f: &str| std::fs::read(d.join(f)).unwrap();
+    assert_eq!(read("from-s.png"), read("from-r.png"));
+    assert_eq!(read("fc-s.png"), read("fc-r.png"));
+    // A solve dump whose radiosity.csv is cut short names the file and the line.
+    let text = std::fs::read_to_string(d.join("s/radiosity.csv")).unwrap();
+    let cut: String = text.lines().take(3).map(|l| format!("{l}\n")).collect();
+    std::fs::write(d.join("s/radiosity.csv"), cut).unwrap();
+    let bad = candela_in(&d, &["render", &s, "--from", "s", "-o", "bad.png", "-q"]);
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("radiosity.csv"));
+    assert!(!d.join("bad.png").exists());
+}

@@ -15,6 +15,9 @@
 //!
 //! Numbers in `direct.csv` and `radiosity.csv` are written in Rust's shortest round-trip
 //! form (`-0` as `0`), so `--from` reads back exactly the values the solve produced.
+//! `render --from` also reads a `solve --dump` (its radiosity.csv has the columns
+//! `patch,object,area_m2,exitance_{r,g,b},direct_{r,g,b}`; illuminance is then exitance over
+//! reflectance, and the direct illuminance of its direct.csv on black patches).
 //! Nothing is computed for a dump that was not asked for.
 
 use std::path::{Path, PathBuf};
@@ -273,8 +276,114 @@ pub fn read_solved(dir: &Path) -> Result<SolvedDump, PipelineError> {
             format!("cannot read the dumped radiosities: {e}"),
         )
     })?;
-    let (exitance, lux) = parse_radiosity_csv(&text, &rad_path, mesh.patches.len())?;
-    Ok((mesh, exitance, lux, vec![mesh_path, rad_path]))
+    let mut files = vec![mesh_path, rad_path.clone()];
+    let (exitance, lux) = if text.starts_with(SOLVE_RADIOSITY_HEADER) {
+        // A `solve --dump`: exitance per channel; illuminance is exitance over
+        // reflectance, and on black patches the direct illuminance of its direct.csv.
+        let exitance = parse_solve_radiosity_csv(&text, &rad_path, mesh.patches.len())?;
+        let black = mesh.patches.iter().any(|p| luma(p.reflectance) <= 0.0);
+        let direct = if black {
+            let direct_path = dir.join("direct.csv");
+            let text = std::fs::read_to_string(&direct_path).map_err(|e| {
+                PipelineError::in_file(
+                    &direct_path,
+                    format!("cannot read the dumped direct stage (black patches need it): {e}"),
+                )
+            })?;
+            let lux = parse_column(&text, &direct_path, mesh.patches.len(), 2)?;
+            files.push(direct_path);
+            lux
+        } else {
+            vec![0.0; mesh.patches.len()]
+        };
+        let lux = mesh
+            .patches
+            .iter()
+            .zip(&exitance)
+            .zip(&direct)
+            .map(|((p, m), d)| {
+                let rho = luma(p.reflectance);
+                if rho > 0.0 { luma(*m) / rho } else { *d }
+            })
+            .collect();
+        (exitance, lux)
+    } else {
+        parse_radiosity_csv(&text, &rad_path, mesh.patches.len())?
+    };
+    Ok((mesh, exitance, lux, files))
+}
+
+/// The header of the radiosity.csv that `solve --dump` writes
+/// ([`crate::radiosity::dump::radiosity_csv`]).
+const SOLVE_RADIOSITY_HEADER: &str = "patch,object,area_m2,exitance_r,exitance_g,exitance_b,";
+
+/// Exitance per channel from a `solve` radiosity.csv (columns 3 to 5).
+fn parse_solve_radiosity_csv(
+    text: &str,
+    path: &Path,
+    patches: usize,
+) -> Result<Vec<[f64; 3]>, PipelineError> {
+    let r = parse_column(text, path, patches, 3)?;
+    let g = parse_column(text, path, patches, 4)?;
+    let b = parse_column(text, path, patches, 5)?;
+    Ok((0..patches).map(|i| [r[i], g[i], b[i]]).collect())
+}
+
+/// Column `col` (0-based) of a per-patch CSV with a header line: one row per patch, in
+/// patch order, the first column the patch index.
+fn parse_column(
+    text: &str,
+    path: &Path,
+    patches: usize,
+    col: usize,
+) -> Result<Vec<f64>, PipelineError> {
+    let at = |line: usize, column: usize, msg: String| {
+        PipelineError(format!("{}:{line}:{column}: error: {msg}", path.display()))
+    };
+    let mut out = Vec::with_capacity(patches);
+    for (k, line) in text.lines().enumerate().skip(1) {
+        let ln = k + 1;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let fields: Vec<&str> = line.split(',').collect();
+        if fields[0].trim().parse::<usize>().ok() != Some(out.len()) {
+            return Err(at(
+                ln,
+                1,
+                format!("expected patch {}, found `{}`", out.len(), fields[0]),
+            ));
+        }
+        let Some(f) = fields.get(col) else {
+            return Err(at(
+                ln,
+                line.len() + 1,
+                format!(
+                    "expected at least {} fields, found {}",
+                    col + 1,
+                    fields.len()
+                ),
+            ));
+        };
+        let column = fields[..col].iter().map(|f| f.len() + 1).sum::<usize>() + 1;
+        let v: f64 = f
+            .trim()
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite())
+            .ok_or_else(|| at(ln, column, format!("`{f}` is not a finite number")))?;
+        out.push(v);
+    }
+    if out.len() != patches {
+        return Err(PipelineError::in_file(
+            path,
+            format!(
+                "{} rows, but the dumped mesh has {patches} patches",
+                out.len()
+            ),
+        ));
+    }
+    Ok(out)
 }
 
 /// Parse radiosity.csv: one row per patch, in patch order.
