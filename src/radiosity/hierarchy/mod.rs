@@ -42,6 +42,15 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-3;
 /// node kernels' own error stays well inside (a few percent at worst at the default τ).
 pub const CLOSURE_BAND: f64 = 0.1;
 
+/// The closure scaling's step in log d: `ω ln(target / sum) + β (previous step)`. The
+/// plain symmetric Sinkhorn–Knopp step (ω = 1/2, β = 0) took 63 sweeps to 1e-12 on the
+/// 10k-patch room; ω = 0.7 with heavy-ball momentum β = 0.2 takes 32 (measured there and
+/// at 40k patches; the sweep keeps the best scaling it saw, so a scene where the
+/// acceleration overshoots still ends no worse than it started).
+const OMEGA: f64 = 0.7;
+/// See [`OMEGA`].
+const MOMENTUM: f64 = 0.2;
+
 /// The tree, and the links as rows: for every node, the nodes it exchanges light with.
 #[derive(Debug, Clone)]
 pub struct Hierarchy {
@@ -130,7 +139,8 @@ impl Hierarchy {
     /// enclosure demands: its area times (1 − its form factor to the openings). The node
     /// kernels' errors leave row sums off by a few 0.1 %, which a stiff room multiplies by
     /// ρ/(1 − ρ) (by 100 at ρ = 0.99); a closed room must neither gain nor lose light.
-    /// Symmetric Sinkhorn–Knopp iteration `d ← d √(target / (d ∘ Ĝ d))` from `d = 1`.
+    /// Symmetric Sinkhorn–Knopp iteration `d ← d √(target / (d ∘ Ĝ d))` from `d = 1`,
+    /// accelerated ([`OMEGA`]).
     fn hold_closure(&mut self, geom: &Geometry, openings: &[Vec<glam::DVec3>]) {
         let n = geom.len();
         let target: Vec<f64> = (0..n)
@@ -166,22 +176,31 @@ impl Hierarchy {
             .map(|((r, t), _)| (r[0] / t - 1.0).abs())
             .fold(0.0, f64::max);
         let mut d = vec![1.0; n];
-        for _ in 0..100 {
-            let dx: Vec<[f64; 3]> = d.iter().map(|&v| [v; 3]).collect();
+        let mut step = vec![0.0; n];
+        let mut best = (f64::INFINITY, d.clone());
+        for _ in 0..200 {
+            let dx: Vec<[f64; 1]> = d.iter().map(|&v| [v]).collect();
             let r = self.gather_unscaled(&dx);
-            let mut worst: f64 = 0.0;
-            for i in 0..n {
-                let sum = d[i] * r[i][0];
-                if held[i] && sum > 0.0 {
-                    worst = worst.max((sum / target[i] - 1.0).abs());
-                    d[i] *= (target[i] / sum).sqrt();
-                }
+            let worst = (0..n)
+                .filter(|&i| held[i])
+                .map(|i| (d[i] * r[i][0] / target[i] - 1.0).abs())
+                .fold(0.0, f64::max);
+            if worst < best.0 {
+                best = (worst, d.clone());
             }
             if worst < 1e-12 {
                 break;
             }
+            for i in 0..n {
+                let sum = d[i] * r[i][0];
+                if held[i] && sum > 0.0 {
+                    let s = OMEGA * (target[i] / sum).ln() + MOMENTUM * step[i];
+                    step[i] = s;
+                    d[i] *= s.exp();
+                }
+            }
         }
-        self.scale = Some(d);
+        self.scale = Some(best.1);
     }
 }
 
@@ -258,27 +277,27 @@ impl Coupling for Hierarchy {
 }
 
 impl Hierarchy {
-    /// `Ĝ x`: pull (flux and its first moment per node), gather along the links
+    /// `Ĝ x` for `N` channels at once: pull (flux and its first moment per node), gather along the links
     /// (irradiance at each node's centroid and its gradient), push (each child takes its
     /// parent's irradiance at the child's own centroid). All sums run in a fixed order.
-    fn gather_unscaled(&self, x: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    fn gather_unscaled<const N: usize>(&self, x: &[[f64; N]]) -> Vec<[f64; N]> {
         let t = &self.tree;
         let nodes = &t.nodes;
         // Pull: S = Σ A B and V = Σ A B (y − c), children before parents.
-        let mut flux = vec![[0.0; 3]; nodes.len()];
-        let mut moment = vec![[DVec3::ZERO; 3]; nodes.len()];
+        let mut flux = vec![[0.0; N]; nodes.len()];
+        let mut moment = vec![[DVec3::ZERO; N]; nodes.len()];
         for k in (0..nodes.len()).rev() {
             let node = &nodes[k];
             if node.is_leaf() {
                 let b = x[t.patch_of_leaf(k as u32)];
                 flux[k] = b.map(|v| v * node.area_m2);
             } else {
-                let mut s = [0.0; 3];
-                let mut v = [DVec3::ZERO; 3];
+                let mut s = [0.0; N];
+                let mut v = [DVec3::ZERO; N];
                 for c in node.children {
                     let c = c as usize;
                     let off = nodes[c].centroid - node.centroid;
-                    for ch in 0..3 {
+                    for ch in 0..N {
                         s[ch] += flux[c][ch];
                         v[ch] += moment[c][ch] + off * flux[c][ch];
                     }
@@ -288,17 +307,17 @@ impl Hierarchy {
             }
         }
         // Gather: irradiance at the centroid and its gradient, per node and channel.
-        let gathered: Vec<([f64; 3], [DVec3; 3])> = (0..nodes.len())
+        let gathered: Vec<([f64; N], [DVec3; N])> = (0..nodes.len())
             .into_par_iter()
             .with_min_len(1024)
             .map(|k| {
                 let (s, e) = (self.row_start[k] as usize, self.row_start[k + 1] as usize);
-                let mut h = [0.0; 3];
-                let mut grad = [DVec3::ZERO; 3];
+                let mut h = [0.0; N];
+                let mut grad = [DVec3::ZERO; N];
                 for &(other, g, slope) in &self.row_entries[s..e] {
                     let o = other as usize;
                     let inv = 1.0 / nodes[o].area_m2.max(1e-300);
-                    for ch in 0..3 {
+                    for ch in 0..N {
                         h[ch] += (g * flux[o][ch] + slope.dot(moment[o][ch])) * inv;
                         grad[ch] -= slope * (flux[o][ch] * inv);
                     }
@@ -308,7 +327,7 @@ impl Hierarchy {
             })
             .collect();
         // Push, parents before children.
-        let (mut h, mut grad): (Vec<[f64; 3]>, Vec<[DVec3; 3]>) = gathered.into_iter().unzip();
+        let (mut h, mut grad): (Vec<[f64; N]>, Vec<[DVec3; N]>) = gathered.into_iter().unzip();
         for k in 0..nodes.len() {
             let node = &nodes[k];
             if node.is_leaf() {
@@ -318,14 +337,14 @@ impl Hierarchy {
             for c in node.children {
                 let c = c as usize;
                 let off = nodes[c].centroid - node.centroid;
-                for ch in 0..3 {
+                for ch in 0..N {
                     h[c][ch] += up[ch] + up_grad[ch].dot(off);
                     grad[c][ch] += up_grad[ch];
                 }
             }
         }
         // A patch's mean irradiance is the value at its centroid (the gradient averages out).
-        let mut y = vec![[0.0; 3]; x.len()];
+        let mut y = vec![[0.0; N]; x.len()];
         for (patch, &leaf) in t.leaf_of.iter().enumerate() {
             let a = nodes[leaf as usize].area_m2;
             y[patch] = h[leaf as usize].map(|v| v * a);
