@@ -11,7 +11,6 @@
 //! `cargo bench --bench radiosity` (sizes: `CANDELA_BENCH_SIZES=2000,10000`; the time
 //! budget for the progressive solver: `CANDELA_BENCH_SECONDS=20`).
 
-use std::sync::Arc;
 use std::time::Instant;
 
 use candela::mesh::Mesh;
@@ -30,13 +29,11 @@ fn scene(patch_size_m: f64) -> (candela::scene::Scene, Mesh, Vec<Luminaire>) {
     let text = text.replace("patch_size = 0.25", &format!("patch_size = {patch_size_m}"));
     let s = candela::scene::Scene::from_str(&text, &dir).unwrap();
     let mesh = candela::mesh::build(&s).unwrap();
-    let lums = s
-        .luminaires
-        .iter()
-        .map(|l| {
-            let d = candela::cli::load::load(&l.file).unwrap().distribution;
-            Luminaire::new(Arc::new(d), l.position_m, l.rotation(), l.flux_scale)
-        })
+    let (mut files, mut warnings) = (Vec::new(), Vec::new());
+    let lums = candela::pipeline::stages::load_luminaires(&s, &mut files, &mut warnings)
+        .unwrap()
+        .into_iter()
+        .map(|(_, _, l)| l)
         .collect();
     (s, mesh, lums)
 }

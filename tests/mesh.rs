@@ -1,10 +1,7 @@
 //! Mesh conformity after refinement (no T-vertices) and furniture faces cut where another
 //! box of the same piece covers them (issue 5).
 
-use std::sync::Arc;
-
 use candela::mesh::{self, Mesh, RefineRule};
-use candela::radiosity::Luminaire;
 use candela::scene::{self, Scene};
 use glam::DVec3;
 
@@ -18,14 +15,7 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 /// `candela solve` does it.
 fn table_chair() -> (Scene, Mesh, Mesh) {
     let (s, _, _) = scene::load(&fixture("scenes/table-chair.toml")).unwrap();
-    let lums: Vec<Luminaire> = s
-        .luminaires
-        .iter()
-        .map(|l| {
-            let d = candela::cli::load::load(&l.file).unwrap().distribution;
-            Luminaire::new(Arc::new(d), l.position_m, l.rotation(), l.flux_scale)
-        })
-        .collect();
+    let lums = crate::util::scene_luminaires(&s);
     let points: Vec<DVec3> = lums.iter().map(|l| l.position).collect();
     let coarse = mesh::build(&s).unwrap();
     let fine = candela::pipeline::mesh_stage::mesh_scene(&s, &lums, &points).unwrap();
@@ -36,14 +26,7 @@ fn table_chair() -> (Scene, Mesh, Mesh) {
 #[ignore = "prints the figures for the report"]
 fn mesh_figures_table_chair() {
     let (s, coarse, fine) = table_chair();
-    let lums: Vec<Luminaire> = s
-        .luminaires
-        .iter()
-        .map(|l| {
-            let d = candela::cli::load::load(&l.file).unwrap().distribution;
-            Luminaire::new(Arc::new(d), l.position_m, l.rotation(), l.flux_scale)
-        })
-        .collect();
+    let lums = crate::util::scene_luminaires(&s);
     let points: Vec<DVec3> = lums.iter().map(|l| l.position).collect();
     let geometry = candela::radiosity::Geometry::new(&coarse, &points);
     let (_, report) = mesh::refine_with_report(

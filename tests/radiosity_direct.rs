@@ -317,14 +317,7 @@ fn demo_room_direct_balance_is_not_negative() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let path = root.join("fixtures/scenes/table-chair.toml");
     let (scene, _, _) = candela::scene::load(&path).unwrap();
-    let lums: Vec<Luminaire> = scene
-        .luminaires
-        .iter()
-        .map(|l| {
-            let d = candela::cli::load::load(&l.file).unwrap().distribution;
-            Luminaire::new(Arc::new(d), l.position_m, l.rotation(), l.flux_scale)
-        })
-        .collect();
+    let lums = crate::util::scene_luminaires(&scene);
     let mut extra: Vec<DVec3> = lums.iter().map(|l| l.position).collect();
     for g in &scene.grids {
         extra.extend(g.points());

@@ -45,3 +45,13 @@ pub fn fixture_names(rel: &str) -> Vec<String> {
     names.sort();
     names
 }
+
+/// A scene's luminaires, loaded and placed as the pipeline does it.
+pub fn scene_luminaires(scene: &candela::scene::Scene) -> Vec<candela::radiosity::Luminaire> {
+    let (mut files, mut warnings) = (Vec::new(), Vec::new());
+    candela::pipeline::stages::load_luminaires(scene, &mut files, &mut warnings)
+        .unwrap()
+        .into_iter()
+        .map(|(_, _, l)| l)
+        .collect()
+}

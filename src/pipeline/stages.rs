@@ -106,8 +106,9 @@ pub fn thresholds(rule: &StopRule) -> (Option<f64>, Option<f64>) {
     (h, e)
 }
 
-/// Load every luminaire's photometry.
-fn load_luminaires(
+/// Load every luminaire's photometry: (name, distribution, placed luminaire) per scene
+/// luminaire; their warnings and the files read are appended.
+pub fn load_luminaires(
     scene: &Scene,
     files_read: &mut Vec<PathBuf>,
     warnings: &mut Vec<String>,

@@ -226,17 +226,23 @@ fn assess(
     // What the rays cannot tell: a partly hidden pair's share of shadow, and for a pair
     // whose rays all agreed although an occluder is near, the 1/(n + 1) that n agreeing
     // rays leave open (a small occluder between two large nodes slips between four rays).
-    let unsure = if rays == 0 {
+    let unsure = unsure(v, rays);
+    if carried * (s * s + unsure) >= budget {
+        return Verdict::Split;
+    }
+    Verdict::Link(g * v, slope * v)
+}
+
+/// What `rays` visibility rays with open fraction `v` leave unsure: nothing without rays,
+/// the smaller share of a split verdict, and 1/(n + 1) when all n agreed.
+pub(crate) fn unsure(v: f64, rays: u64) -> f64 {
+    if rays == 0 {
         0.0
     } else if v > 0.0 && v < 1.0 {
         v.min(1.0 - v)
     } else {
         1.0 / (rays as f64 + 1.0)
-    };
-    if carried * (s * s + unsure) >= budget {
-        return Verdict::Split;
     }
-    Verdict::Link(g * v, slope * v)
 }
 
 /// `Σ w_a w_b k(y_b − x_a)` and `Σ w_a w_b ∇_d k` over two point sets, front sides only.

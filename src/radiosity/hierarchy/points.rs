@@ -11,7 +11,7 @@
 
 use glam::DVec3;
 
-use super::links::{S_MAX, node_kernel};
+use super::links::{S_MAX, node_kernel, unsure};
 use super::tree::Tree;
 use crate::radiosity::geometry::Geometry;
 
@@ -106,13 +106,7 @@ pub fn reflected_at(
         }
         let (v, cast) = visibility(geom, tree, k, p);
         rays += cast;
-        let unsure = if cast == 0 {
-            0.0
-        } else if v > 0.0 && v < 1.0 {
-            v.min(1.0 - v)
-        } else {
-            1.0 / (cast as f64 + 1.0)
-        };
+        let unsure = unsure(v, cast);
         if carried * (s * s + unsure) >= budget {
             split(&mut stack);
             continue;
