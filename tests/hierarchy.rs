@@ -284,3 +284,35 @@ fn grid_points_inside_a_solid_are_left_out() {
     assert_eq!(min, vals[1].lux.min(vals[2].lux));
     assert!((avg - 0.5 * (vals[1].lux + vals[2].lux)).abs() < 1e-12);
 }
+
+#[test]
+fn auto_keeps_the_dense_matrix_for_a_bright_scene_without_a_room() {
+    use candela::radiosity::solve::chosen_solver;
+    let size = DVec3::new(4.0, 5.0, 3.0);
+    let opts = SolveOptions::default();
+    for (rho, enclosed, want) in [
+        (0.9, true, Solver::Hierarchical),
+        (0.9, false, Solver::ConjugateGradient),
+        (0.5, false, Solver::Hierarchical),
+    ] {
+        let m = box_room(size, 6.0, rho);
+        let mut g = Geometry::new(&m, &[]);
+        if enclosed {
+            g = g.with_enclosure(size, vec![]);
+        }
+        assert!(g.len() > candela::radiosity::solve::DENSE_MAX_PATCHES);
+        assert_eq!(
+            chosen_solver(&g, &rho_of(&m), &opts),
+            want,
+            "rho {rho}, enclosed {enclosed}"
+        );
+    }
+    // Too big for the dense matrix: the hierarchy whatever the reflectance.
+    let m = box_room(size, 6.0, 0.9);
+    let g = Geometry::new(&m, &[]);
+    let small = SolveOptions {
+        matrix_budget_bytes: 1 << 20,
+        ..Default::default()
+    };
+    assert_eq!(chosen_solver(&g, &rho_of(&m), &small), Solver::Hierarchical);
+}

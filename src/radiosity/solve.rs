@@ -18,7 +18,8 @@
 //! `Solver::Auto` takes the dense conjugate gradient up to [`DENSE_MAX_PATCHES`] (where it
 //! fits the memory budget; stiff rooms converge in a handful of iterations rather than
 //! thousands of sweeps, and the matrix is exact to its kernels) and the hierarchical one
-//! beyond. Progressive refinement is there to be asked for: it needs O(n) memory and its
+//! beyond, except for bright scenes (mean ρ ≥ [`STIFF_RHO`]) that are not a box room,
+//! which keep the dense matrix while it fits. Progressive refinement is there to be asked for: it needs O(n) memory and its
 //! shots make the gate's checkpoints fine-grained.
 //!
 //! Error estimate (the `error:` stop rule): for shooting, unshot flux U is already part of
@@ -55,6 +56,10 @@ pub enum Solver {
 /// Above this many patches `Solver::Auto` solves on the hierarchy: below it the dense
 /// matrix is affordable (under a second) and exact to the kernels' own accuracy.
 pub const DENSE_MAX_PATCHES: usize = 2500;
+
+/// From this mean reflectance on, `Solver::Auto` keeps the dense matrix (where it fits)
+/// for scenes that are not a box room, whose hierarchical row sums are not held to closure.
+pub const STIFF_RHO: f64 = 0.8;
 
 /// Solver settings.
 #[derive(Debug, Clone)]
@@ -170,14 +175,7 @@ pub fn solve(
             stop_reason: StopReason::Exact,
         });
     }
-    let dense_bytes = n.saturating_mul(n).saturating_mul(8);
-    let solver = match opts.solver {
-        Solver::Auto if n <= DENSE_MAX_PATCHES && dense_bytes <= opts.matrix_budget_bytes => {
-            Solver::ConjugateGradient
-        }
-        Solver::Auto => Solver::Hierarchical,
-        other => other,
-    };
+    let solver = chosen_solver(geom, reflectance, opts);
     let ctx = Ctx {
         geom,
         rho: reflectance,
@@ -219,6 +217,25 @@ pub fn solve(
     out.work.direct_rays = base.direct_rays;
     out.work.direct_samples = base.direct_samples;
     Ok(out)
+}
+
+/// The solver `opts.solver` stands for on this scene (`Auto` resolved; see the module
+/// doc).
+pub fn chosen_solver(geom: &Geometry, reflectance: &[[f64; 3]], opts: &SolveOptions) -> Solver {
+    let n = geom.len();
+    let fits = n.saturating_mul(n).saturating_mul(8) <= opts.matrix_budget_bytes;
+    // Without a box room the hierarchy's row sums keep the node kernels' error (a few
+    // 0.1 %), which a bright room multiplies by ρ/(1 − ρ): there the dense matrix is
+    // worth its time while it fits.
+    let stiff_unenclosed =
+        geom.enclosure.is_none() && rho_avg(geom, reflectance).iter().any(|&r| r >= STIFF_RHO);
+    match opts.solver {
+        Solver::Auto if fits && (n <= DENSE_MAX_PATCHES || stiff_unenclosed) => {
+            Solver::ConjugateGradient
+        }
+        Solver::Auto => Solver::Hierarchical,
+        other => other,
+    }
 }
 
 /// What both solvers share.
