@@ -8,18 +8,20 @@
 //! coarsest level whose transfer is accurate enough ("BF refinement"): the link count grows
 //! about linearly with n rather than as n².
 //!
-//! The operator is `Ĝ = Wᵀ L W`: `W` averages patch exitance up to the nodes (area-
-//! weighted, the *pull*), `L` moves flux along the links (each link both ways with one
-//! coupling), and `Wᵀ` hands each node's received flux down to its patches in proportion
-//! to area (the *push*). With `L` symmetric, `Ĝ` is symmetric, so the conjugate-gradient
-//! solver runs on it unchanged. Every pair of patches is covered by exactly one link, and a
-//! link between two leaves is the dense matrix's own entry, so as the tolerance goes to 0
-//! the hierarchy becomes the dense matrix.
+//! The operator is `Ĝ = Wᵀ L W`: `W` pulls patch exitance up to the nodes (its flux and
+//! first moment), `L` moves light along the links (each link both ways with one coupling
+//! and the kernel's gradient), and `Wᵀ` pushes each node's irradiance down to its patches,
+//! evaluated at each patch's own centroid to first order. With `L` symmetric, `Ĝ` is
+//! symmetric, so the conjugate-gradient solver runs on it unchanged. Every pair of patches
+//! is covered by exactly one link, and a link between two leaves is the dense matrix's own
+//! entry, so as the tolerance goes to 0 the hierarchy becomes the dense matrix.
 //!
 //! The price is the approximation of the node kernels: the solution differs from the dense
-//! one by about the tolerance (measured by `cargo bench --bench radiosity`, the `true_err`
-//! column), and the row sums, which are exact closure for the dense matrix, are close to it
-//! rather than equal. The energy balance is computed from the operator actually used.
+//! one by about 0.2 % at the default tolerance (measured by `cargo bench --bench
+//! radiosity`, the `true_err` column). Their row sums are off by a few 0.1 %; in a box room
+//! a symmetric scaling holds them to the enclosure's exact closure (`hold_closure`), so a
+//! stiff room neither gains nor loses light. The energy balance is computed from the
+//! operator actually used.
 
 pub mod links;
 pub mod points;
