@@ -197,37 +197,13 @@ impl Bvh {
     /// [`Bvh::occluded`], ignoring every patch for which `skip` says yes (the hierarchy
     /// skips whole planar groups: a segment leaving a plane cannot cross it again).
     pub fn occluded_except(&self, a: DVec3, b: DVec3, skip: &impl Fn(u32) -> bool) -> bool {
-        if self.tris.is_empty() {
-            return false;
-        }
         let d = b - a;
         let inv = d.recip();
         let (t_min, t_max) = (1e-9, 1.0 - 1e-9);
-        let mut stack = [0u32; 64];
-        let mut top = 1;
-        while top > 0 {
-            top -= 1;
-            let node = &self.nodes[stack[top] as usize];
-            if node.bounds.hit(a, inv, t_max).is_none() {
-                continue;
-            }
-            if node.count > 0 {
-                let s = node.start as usize;
-                for k in s..s + node.count as usize {
-                    if skip(self.patch_of[k]) {
-                        continue;
-                    }
-                    if self.tris[k].hit(a, d, t_min, t_max).is_some() {
-                        return true;
-                    }
-                }
-            } else {
-                stack[top] = node.start;
-                stack[top + 1] = node.start + 1;
-                top += 2;
-            }
-        }
-        false
+        self.any_hit(
+            |bx| bx.hit(a, inv, t_max).is_some(),
+            |k| !skip(self.patch_of[k]) && self.tris[k].hit(a, d, t_min, t_max).is_some(),
+        )
     }
 
     /// Whether any triangle (other than those of `skip`) comes within `r` of the segment
@@ -246,37 +222,43 @@ impl Bvh {
         r: f64,
         skip: &impl Fn(u32) -> bool,
     ) -> bool {
+        let inv = (b - a).recip();
+        let grow = DVec3::splat(r);
+        let grown = |bx: &Aabb| Aabb {
+            min: bx.min - grow,
+            max: bx.max + grow,
+        };
+        self.any_hit(
+            |bx| grown(bx).hit(a, inv, 1.0).is_some(),
+            |k| {
+                let t = &self.tris[k];
+                let mut tb = Aabb::empty();
+                for p in [t.v0, t.v0 + t.e1, t.v0 + t.e2] {
+                    tb.grow(p);
+                }
+                grown(&tb).hit(a, inv, 1.0).is_some() && !skip(self.patch_of[k])
+            },
+        )
+    }
+
+    /// Any-hit traversal: descend into nodes whose box `enter` accepts, and stop at the
+    /// first triangle index `hit` accepts.
+    fn any_hit(&self, enter: impl Fn(&Aabb) -> bool, hit: impl Fn(usize) -> bool) -> bool {
         if self.tris.is_empty() {
             return false;
         }
-        let d = b - a;
-        let inv = d.recip();
-        let grow = DVec3::splat(r);
         let mut stack = [0u32; 64];
         let mut top = 1;
         while top > 0 {
             top -= 1;
             let node = &self.nodes[stack[top] as usize];
-            let bx = Aabb {
-                min: node.bounds.min - grow,
-                max: node.bounds.max + grow,
-            };
-            if bx.hit(a, inv, 1.0).is_none() {
+            if !enter(&node.bounds) {
                 continue;
             }
             if node.count > 0 {
                 let s = node.start as usize;
-                for k in s..s + node.count as usize {
-                    let t = &self.tris[k];
-                    let mut tb = Aabb::empty();
-                    for p in [t.v0, t.v0 + t.e1, t.v0 + t.e2] {
-                        tb.grow(p);
-                    }
-                    tb.min -= grow;
-                    tb.max += grow;
-                    if tb.hit(a, inv, 1.0).is_some() && !skip(self.patch_of[k]) {
-                        return true;
-                    }
+                if (s..s + node.count as usize).any(&hit) {
+                    return true;
                 }
             } else {
                 stack[top] = node.start;
