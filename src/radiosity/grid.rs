@@ -58,7 +58,7 @@ pub fn illuminance_with(
 ) -> (Vec<GridValue>, u64) {
     let m_lum: Vec<f64> = rad.exitance.iter().map(luminous).collect();
     let tree = (geom.len() > DENSE_MAX_PATCHES).then(|| {
-        let tree = Tree::new(geom, &geom.objects);
+        let tree = Tree::new(geom);
         let ex = NodeExitance::new(&tree, geom, &m_lum);
         (tree, ex)
     });

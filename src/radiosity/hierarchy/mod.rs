@@ -82,7 +82,7 @@ impl Hierarchy {
         direct_lux: &[f64],
         tolerance: f64,
     ) -> (Hierarchy, PairWork) {
-        let tree = Tree::new(geom, &geom.objects);
+        let tree = Tree::new(geom);
         let oracle_b = estimate_radiosity(geom, &tree, rho, direct_lux);
         let oracle = Oracle {
             b_est: &oracle_b.0,

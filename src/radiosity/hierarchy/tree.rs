@@ -90,7 +90,7 @@ pub struct Tree {
 
 impl Tree {
     /// Group the patches by object and plane and build each group's tree.
-    pub fn new(geom: &Geometry, objects: &[u32]) -> Tree {
+    pub fn new(geom: &Geometry) -> Tree {
         let n = geom.len();
         let size = geom.scene_size_m.max(1e-300);
         // Planes are told apart at a relative 1e-9 of the scene, as the occluder test does.
@@ -100,7 +100,10 @@ impl Tree {
             let nrm = geom.normals[i];
             let d = nrm.dot(geom.polys[i][0]);
             let key = [q(nrm.x * size), q(nrm.y * size), q(nrm.z * size), q(d)];
-            groups.entry((objects[i], key)).or_default().push(i as u32);
+            groups
+                .entry((geom.objects[i], key))
+                .or_default()
+                .push(i as u32);
         }
         let mut t = Tree {
             nodes: Vec::with_capacity(2 * n),
