@@ -206,19 +206,6 @@ impl Hierarchy {
     }
 }
 
-impl Hierarchy {
-    /// Every link once, as (node, node, coupling in m^2), in row order.
-    pub fn links(&self) -> impl Iterator<Item = (u32, u32, f64)> + '_ {
-        (0..self.tree.nodes.len()).flat_map(move |p| {
-            let (s, e) = (self.row_start[p] as usize, self.row_start[p + 1] as usize);
-            self.row_entries[s..e]
-                .iter()
-                .filter(move |(q, _, _)| *q as usize > p)
-                .map(move |&(q, g, _)| (p as u32, q, g))
-        })
-    }
-}
-
 /// Per node, the luminous radiosity refinement expects (direct exitance plus the closed-
 /// room ambient level), and the room's mean irradiance.
 fn estimate_radiosity(
