@@ -155,7 +155,8 @@ pub fn render(
     }
 }
 
-/// `--to rad`: `OUT.rad` and `OUT.dat` beside it, committed together (with the depfile).
+/// `--to rad`: `OUT.rad`, `OUT.dat` and, with TILT data, `OUT%.dat` beside it, committed
+/// together (with the depfile).
 fn write_rad(
     args: &Args,
     d: &crate::photometry::Distribution,
@@ -180,11 +181,14 @@ fn write_rad(
     let mut outs = crate::util::AtomicOutputs::new();
     outs.add(&rad_path, lum.rad);
     outs.add(&dat_path, lum.dat);
+    let mut written = vec![rad_path.clone(), dat_path];
+    if let Some(tilt) = lum.tilt_dat {
+        let tilt_path = out.with_file_name(format!("{}%.dat", lum.name));
+        outs.add(&tilt_path, tilt);
+        written.push(tilt_path);
+    }
     if let Some(dep) = &args.depfile {
-        outs.add(
-            dep,
-            depfile::render(&[rad_path.clone(), dat_path], files_read),
-        );
+        outs.add(dep, depfile::render(&written, files_read));
     }
     outs.commit().map_err(|e| CliError::io(&rad_path, &e))?;
     Ok(ExitCode::SUCCESS)

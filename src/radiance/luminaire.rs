@@ -14,6 +14,11 @@
 //!   cosine and so gives the full intensity in every direction but the horizontal.
 //! * **The lamp colour is explicit** (`3 1 1 1` unless asked otherwise): no lamp table.
 //!
+//! TILT data go to a third file, `NAME%.dat` (the name ies2rad's code uses; its man page
+//! says `+.dat`), read through `tilt.cal` by a `brightdata` pattern that modifies the
+//! distribution, as ies2rad writes it: Radiance then scales the lamp output by the factor
+//! at the tilt the luminaire is placed with (`xform -rx/-ry`).
+//!
 //! Frame: candela's luminaire frame is Radiance's (C0 along +x, C90 along +y, gamma 0
 //! along -z). `source.cal` measures `src_theta` from -z and `src_phi` from +x toward +y
 //! for the emitted direction, which are gamma and C, so `xform -rx -ry -rz -t` places the
@@ -25,7 +30,7 @@
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
-use crate::photometry::{Distribution, LuminousShape};
+use crate::photometry::{Distribution, LuminousShape, Tilt};
 
 /// Radiance's luminous efficacy of "white" light, lm/W (`WHTEFFICACY`).
 pub const WHITE_EFFICACY: f64 = 179.0;
@@ -54,6 +59,10 @@ pub struct LuminaireOptions {
     pub colour: [f64; 3],
     /// How the `.rad` names the data file (default: `NAME.dat`, found through RAYPATH).
     pub dat_path: Option<String>,
+    /// How the `.rad` names the tilt data file (default: `NAME%.dat`).
+    pub tilt_path: Option<String>,
+    /// Write the file's TILT data (a scene export leaves it out, as candela's scene does).
+    pub tilt: bool,
 }
 
 impl Default for LuminaireOptions {
@@ -63,6 +72,8 @@ impl Default for LuminaireOptions {
             multiplier: 1.0,
             colour: [1.0; 3],
             dat_path: None,
+            tilt_path: None,
+            tilt: true,
         }
     }
 }
@@ -76,7 +87,9 @@ pub struct RadLuminaire {
     pub rad: String,
     /// `NAME.dat`: the full-circle intensity table, W/sr.
     pub dat: String,
-    /// What does not carry over (TILT data, an ellipsoid written as a sphere).
+    /// `NAME%.dat`: the tilt factors against the tilt angle, when the file has TILT data.
+    pub tilt_dat: Option<String>,
+    /// What does not carry over (TILT data left out, an ellipsoid written as a sphere).
     pub notes: Vec<String>,
 }
 
@@ -107,9 +120,15 @@ pub fn to_rad(d: &Distribution, name: &str, opts: &LuminaireOptions) -> RadLumin
         d.luminaire().luminous_shape.clone()
     };
     let mut notes = Vec::new();
-    if d.details().tilt.is_some() {
-        notes.push("TILT data is not written: the luminaire emits as measured, untilted".into());
-    }
+    let tilt = match &d.details().tilt {
+        Some(t) if opts.tilt => Some(t),
+        Some(_) => {
+            notes
+                .push("TILT data is not written: the luminaire emits as measured, untilted".into());
+            None
+        }
+        None => None,
+    };
     let geometry = geometry(&shape, &name, down, up, &mut notes);
     let dat_path = opts
         .dat_path
@@ -126,7 +145,18 @@ pub fn to_rad(d: &Distribution, name: &str, opts: &LuminaireOptions) -> RadLumin
     for n in &notes {
         let _ = writeln!(rad, "# note: {n}");
     }
-    let _ = writeln!(rad, "void brightdata {name}_dist");
+    let mut modifier = "void".to_string();
+    let tilt_dat = tilt.map(|t| {
+        let path = opts
+            .tilt_path
+            .clone()
+            .unwrap_or_else(|| format!("{name}%.dat"));
+        let _ = writeln!(rad, "void brightdata {name}_tilt");
+        let _ = writeln!(rad, "{}\n0\n0\n", tilt_function(t, &path));
+        modifier = format!("{name}_tilt");
+        tilt_text(t)
+    });
+    let _ = writeln!(rad, "{modifier} brightdata {name}_dist");
     let _ = writeln!(
         rad,
         "5 {} {dat_path} source.cal src_phi src_theta",
@@ -145,8 +175,36 @@ pub fn to_rad(d: &Distribution, name: &str, opts: &LuminaireOptions) -> RadLumin
         name,
         rad,
         dat,
+        tilt_dat,
         notes,
     }
+}
+
+/// The string arguments of the tilt pattern, as ies2rad writes them: geometry 1 (lamp
+/// vertical) reads the angle of the luminaire's axis from the vertical (`tilt_ang`),
+/// 2 and 3 (lamp horizontal) the angle about the lamp's axis (`tilt_xang`), turned a
+/// quarter for 2, whose lamp stays horizontal. Tables that stop at 90 degrees are read
+/// through the `2` variants, which fold larger angles back.
+fn tilt_function(t: &Tilt, path: &str) -> String {
+    let folded = t.angles_deg.iter().all(|a| *a <= 90.0 + 1e-9);
+    let suffix = if folded { "2" } else { "" };
+    match t.lamp_geometry {
+        1 => format!("4 noop {path} tilt.cal tilt_ang{suffix}"),
+        2 => format!("6 noop {path} tilt.cal tilt_xang{suffix} -rz 90"),
+        _ => format!("4 noop {path} tilt.cal tilt_xang{suffix}"),
+    }
+}
+
+/// The tilt `.dat`: one dimension (the angles), then the factors.
+fn tilt_text(t: &Tilt) -> String {
+    let mut s = String::from("1\n");
+    s.push_str(&axis(&t.angles_deg));
+    let vals: Vec<String> = t.factors.iter().map(|v| num(*v)).collect();
+    for chunk in vals.chunks(6) {
+        s.push_str(&chunk.join(" "));
+        s.push('\n');
+    }
+    s
 }
 
 /// The gamma angles (padded with dark angles so that Radiance, which holds the end values

@@ -83,6 +83,8 @@ pub fn export_scene(
             &LuminaireOptions {
                 point_source: opts.point_sources,
                 multiplier: l.flux_scale,
+                // candela's scene emits as measured: the export must light the same room.
+                tilt: false,
                 ..Default::default()
             },
         );
