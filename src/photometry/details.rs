@@ -51,7 +51,8 @@ pub struct OriginalGrid {
 
 /// TILT data (LM-63 TILT=INCLUDE or TILT=<file>): the factor by which every intensity is
 /// multiplied when the lamp is tilted by an angle from its measured position. The
-/// distribution itself is stored untilted; a scene that tilts the luminaire applies it.
+/// distribution itself is stored untilted; a scene applies the factor at the angle its
+/// `rotation_deg` tilts the luminaire's nadir from straight down.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Tilt {
     /// Lamp-to-luminaire geometry: 1 vertical base-up/down, 2 horizontal and stays
@@ -63,6 +64,29 @@ pub struct Tilt {
     pub factors: Vec<f64>,
     /// The TILT file this came from (`TILT=<file>`), `None` for TILT=INCLUDE.
     pub file: Option<String>,
+}
+
+impl Tilt {
+    /// The factor at a luminaire tilt, linear between the table's angles and held at its
+    /// ends (as Radiance's `tilt.cal` reads it). The angle is the luminaire's tilt from
+    /// its measured position whatever the lamp geometry: LM-63 tabulates against it.
+    pub fn factor_at(&self, tilt_deg: f64) -> f64 {
+        let (angles, factors) = (&self.angles_deg, &self.factors);
+        let n = angles.len().min(factors.len());
+        if n == 0 {
+            return 1.0;
+        }
+        if tilt_deg <= angles[0] {
+            return factors[0];
+        }
+        for k in 1..n {
+            if tilt_deg <= angles[k] {
+                let t = (tilt_deg - angles[k - 1]) / (angles[k] - angles[k - 1]);
+                return factors[k - 1] + t * (factors[k] - factors[k - 1]);
+            }
+        }
+        factors[n - 1]
+    }
 }
 
 /// IES header values that do not change the intensities once applied.

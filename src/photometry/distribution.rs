@@ -231,6 +231,14 @@ impl Distribution {
         })
     }
 
+    /// The TILT factor at a luminaire tilt (1 without TILT data; [`super::Tilt::factor_at`]).
+    pub fn tilt_factor_at(&self, tilt_deg: f64) -> f64 {
+        self.details()
+            .tilt
+            .as_ref()
+            .map_or(1.0, |t| t.factor_at(tilt_deg))
+    }
+
     /// The same distribution with source details attached.
     pub fn with_details(mut self, details: SourceDetails) -> Self {
         self.details = details;

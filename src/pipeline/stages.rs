@@ -57,7 +57,12 @@ pub fn load_luminaires(
         }));
         files_read.extend(loaded.files_read.iter().cloned());
         let d = Arc::new(loaded.distribution);
-        let lum = Luminaire::new(d.clone(), l.position_m, l.rotation(), l.flux_scale);
+        let lum = Luminaire::new(
+            d.clone(),
+            l.position_m,
+            l.rotation(),
+            l.flux_scale * d.tilt_factor_at(l.tilt_deg()),
+        );
         out.push((l.name.clone(), d, lum));
     }
     Ok(out)

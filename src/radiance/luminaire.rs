@@ -61,7 +61,8 @@ pub struct LuminaireOptions {
     pub dat_path: Option<String>,
     /// How the `.rad` names the tilt data file (default: `NAME%.dat`).
     pub tilt_path: Option<String>,
-    /// Write the file's TILT data (a scene export leaves it out, as candela's scene does).
+    /// Write the file's TILT data; `false` when the caller has put the factor at the
+    /// placed tilt into `multiplier` (a scene export).
     pub tilt: bool,
 }
 

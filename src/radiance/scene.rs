@@ -82,8 +82,9 @@ pub fn export_scene(
             &name,
             &LuminaireOptions {
                 point_source: opts.point_sources,
-                multiplier: l.flux_scale,
-                // candela's scene emits as measured: the export must light the same room.
+                // The TILT factor at the placed tilt, baked in as candela's scene applies
+                // it: Radiance's tilt.cal reads lamp geometries 2 and 3 at other angles.
+                multiplier: l.flux_scale * d.tilt_factor_at(l.tilt_deg()),
                 tilt: false,
                 ..Default::default()
             },

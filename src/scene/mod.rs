@@ -383,6 +383,11 @@ impl Luminaire {
     pub fn nadir(&self) -> DVec3 {
         self.rotation() * DVec3::NEG_Z
     }
+    /// How far the rotation tilts the nadir from straight down, degrees (0..180): the
+    /// angle a file's TILT table is read at.
+    pub fn tilt_deg(&self) -> f64 {
+        (-self.nadir().z).clamp(-1.0, 1.0).acos().to_degrees()
+    }
     /// World direction of C = 0, gamma = 90.
     pub fn c0(&self) -> DVec3 {
         self.rotation() * DVec3::X

@@ -13,6 +13,7 @@ mod obj;
 mod refinement;
 mod room_mesh;
 mod schema;
+mod tilt;
 
 fn scenes() -> PathBuf {
     fixture("scenes")

@@ -34,24 +34,6 @@ fn steps(lo: f64, hi: f64, step: f64) -> Vec<f64> {
         .collect()
 }
 
-/// The TILT factor at an angle, linear between the table's angles, clamped at its ends.
-fn tilt_factor(angles: &[f64], factors: &[f64], at: f64) -> f64 {
-    let n = angles.len().min(factors.len());
-    if n == 0 {
-        return 1.0;
-    }
-    if at <= angles[0] {
-        return factors[0];
-    }
-    for k in 1..n {
-        if at <= angles[k] {
-            let t = (at - angles[k - 1]) / (angles[k] - angles[k - 1]);
-            return factors[k - 1] + t * (factors[k] - factors[k - 1]);
-        }
-    }
-    factors[n - 1]
-}
-
 /// Tilt by `deg` about the C0 axis.
 pub(super) fn tilt(d: &Distribution, deg: f64) -> Result<Done, TransformError> {
     let deg = finite("--tilt", deg)?;
@@ -84,7 +66,7 @@ pub(super) fn tilt(d: &Distribution, deg: f64) -> Result<Done, TransformError> {
     let mut factor = 1.0;
     let mut details = d.details().clone();
     if let Some(t) = details.tilt.take() {
-        factor = tilt_factor(&t.angles_deg, &t.factors, deg.abs());
+        factor = t.factor_at(deg.abs());
         notes.push(format!(
             "the TILT factor at {} deg ({}) is applied and the TILT table dropped",
             num(deg.abs()),
