@@ -179,3 +179,54 @@ fn pvalue_reads_the_analytic_luminance_from_the_hdr() {
         100.0 * worst
     );
 }
+
+/// The `VIEW=` line is the camera's: Radiance's `vwrays`, reading the view from the
+/// picture, sends each pixel's ray where candela's camera looked.
+#[test]
+fn vwrays_reads_the_camera_from_the_hdr_view_line() {
+    let (bin, raypath) = match radiance_bin() {
+        Ok(b) => b,
+        Err(why) => {
+            println!("SKIPPED: Radiance is not available: {why}");
+            return;
+        }
+    };
+    let dir = util::test_dir("hdr_view");
+    let hdr = render(&dir, "floor.hdr", &[]);
+    let o = Command::new(bin.join("vwrays"))
+        .args(["-x", "240", "-y", "180", "-pa", "0", "-pj", "0", "-vf"])
+        .arg(&hdr)
+        .env("RAYPATH", raypath)
+        .output()
+        .expect("run vwrays");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rays: Vec<f64> = String::from_utf8_lossy(&o.stdout)
+        .split_whitespace()
+        .map(|t| t.parse().unwrap())
+        .collect();
+    assert_eq!(rays.len(), 240 * 180 * 6, "one ray per pixel");
+    let view = Camera {
+        position: DVec3::new(3.0, 0.5, 2.5),
+        look_at: DVec3::new(3.0, 3.5, 0.0),
+        up: DVec3::Z,
+        fov_deg: 70.0,
+        width: 240,
+        height: 180,
+    }
+    .view()
+    .unwrap();
+    for (x, y) in [(0u32, 0u32), (120, 90), (239, 0), (30, 150), (239, 179)] {
+        let k = 6 * (y * 240 + x) as usize;
+        let origin = DVec3::new(rays[k], rays[k + 1], rays[k + 2]);
+        let dir = DVec3::new(rays[k + 3], rays[k + 4], rays[k + 5]).normalize();
+        let want = view.ray_dir(f64::from(x) + 0.5, f64::from(y) + 0.5);
+        assert!(
+            (origin - view.eye).length() < 1e-5,
+            "pixel {x},{y}: {origin}"
+        );
+        assert!(
+            (dir - want).length() < 1e-4,
+            "pixel {x},{y}: vwrays {dir}, candela {want}"
+        );
+    }
+}

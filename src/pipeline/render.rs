@@ -153,7 +153,10 @@ pub fn render_with(
         Ok((frame, r.visibility, masks))
     })?;
     let mut outputs = Outputs::default();
-    outputs.add_main(req.output.clone(), picture_bytes(req, &frame, &vis)?);
+    let view = camera
+        .view()
+        .map_err(|e| PipelineError::in_file(&req.scene, e))?;
+    outputs.add_main(req.output.clone(), picture_bytes(req, &frame, &vis, &view)?);
     dump.images(&frame, &vis, &masks);
     if let Some(dir) = &req.dump {
         // The main picture may be one of the dump's own files (the demo's render.png).
@@ -300,6 +303,7 @@ fn picture_bytes(
     req: &RenderRequest,
     frame: &Frame,
     vis: &crate::render::Visibility,
+    view: &crate::render::View,
 ) -> Result<Vec<u8>, PipelineError> {
     let ext = req
         .output
@@ -312,6 +316,7 @@ fn picture_bytes(
             frame.width,
             frame.height,
             req.hdr_units,
+            Some(view),
         ));
     }
     let (rgb, w) = match req.false_color {

@@ -129,6 +129,22 @@ impl View {
         (c.z > 0.0).then(|| self.to_pixel(c))
     }
 
+    /// The view as Radiance's `VIEW=` header line reads it (a perspective `-vtv` view with
+    /// the full horizontal and vertical angles), so that evalglare and pvalue's ray tools
+    /// know where each pixel looks.
+    pub fn radiance_view(&self) -> String {
+        let v = |d: DVec3| format!("{} {} {}", d.x, d.y, d.z);
+        let full_deg = |t: f64| 2.0 * t.atan().to_degrees();
+        format!(
+            "-vtv -vp {} -vd {} -vu {} -vh {} -vv {} -vo 0 -va 0 -vs 0 -vl 0",
+            v(self.eye),
+            v(self.forward),
+            v(self.up),
+            full_deg(self.tan_half_h),
+            full_deg(self.tan_half_v)
+        )
+    }
+
     /// The unit world direction of the ray through continuous pixel coordinates (x, y).
     pub fn ray_dir(&self, x: f64, y: f64) -> DVec3 {
         let xn = 2.0 * x / f64::from(self.width) - 1.0;

@@ -20,7 +20,7 @@ pub mod raster;
 pub mod shade;
 pub mod tonemap;
 
-pub use camera::{Camera, CameraError};
+pub use camera::{Camera, CameraError, View};
 pub use raster::{NO_PATCH, Visibility};
 pub use shade::{Adjacency, Frame};
 

@@ -83,11 +83,18 @@ const PRIMARIES_709: &str = "PRIMARIES= 0.6400 0.3300 0.3000 0.6000 0.1500 0.060
 /// Radiance `.hdr` bytes of linear per-channel luminance in cd/m^2 (row-major, top row
 /// first), written as candela's own format ([`HdrUnits::CandelaPerM2`]).
 pub fn hdr_bytes(pixels: &[[f64; 3]], width: u32, height: u32) -> Vec<u8> {
-    hdr_bytes_in(pixels, width, height, HdrUnits::CandelaPerM2)
+    hdr_bytes_in(pixels, width, height, HdrUnits::CandelaPerM2, None)
 }
 
-/// Radiance `.hdr` bytes of linear per-channel luminance in cd/m^2, in the given units.
-pub fn hdr_bytes_in(pixels: &[[f64; 3]], width: u32, height: u32, units: HdrUnits) -> Vec<u8> {
+/// Radiance `.hdr` bytes of linear per-channel luminance in cd/m^2, in the given units,
+/// with the camera's `VIEW=` line when there is one ([`super::View::radiance_view`]).
+pub fn hdr_bytes_in(
+    pixels: &[[f64; 3]],
+    width: u32,
+    height: u32,
+    units: HdrUnits,
+    view: Option<&super::View>,
+) -> Vec<u8> {
     let mut out = Vec::with_capacity(pixels.len() * 4 + 256);
     out.extend_from_slice(b"#?RADIANCE\n");
     let per_cd = match units {
@@ -108,6 +115,9 @@ pub fn hdr_bytes_in(pixels: &[[f64; 3]], width: u32, height: u32, units: HdrUnit
             1.0 / WHITE_EFFICACY_LM_PER_W
         }
     };
+    if let Some(v) = view {
+        out.extend_from_slice(format!("VIEW= {}\n", v.radiance_view()).as_bytes());
+    }
     out.extend_from_slice(b"FORMAT=32-bit_rle_rgbe\n\n");
     out.extend_from_slice(format!("-Y {height} +X {width}\n").as_bytes());
     let encode = match units {
