@@ -168,7 +168,7 @@ fn main() {
             if solver == Solver::ConjugateGradient && !fits {
                 println!(
                     "{n:>7} {:>20} (dense matrix would need {:.1} GB: skipped)",
-                    "conjugate-gradient",
+                    solver.name(),
                     (n * n * 8) as f64 / 1e9
                 );
                 continue;

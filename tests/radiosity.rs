@@ -624,18 +624,20 @@ fn grid_matches_patch_irradiance_and_dumps_read_back() {
     let want = r.exitance[i][0] / rho;
     assert!(rel(mean, want) < 0.01, "{mean} vs {want}");
     // Round trip through the dumps.
-    let dir = std::env::temp_dir().join(format!("candela-rad-dump-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
     use candela::radiosity::dump;
-    std::fs::write(dir.join("radiosity.csv"), dump::radiosity_csv(&r, &m)).unwrap();
-    std::fs::write(dir.join("direct.csv"), dump::direct_csv(&r, &m)).unwrap();
-    std::fs::write(dir.join("convergence.csv"), dump::convergence_csv(&r.log)).unwrap();
-    let back = dump::from_dump(&dir, m.patches.len()).unwrap();
+    let f = std::path::Path::new("dump.csv");
+    let n = m.patches.len();
+    let lux = r.illuminance_lux(&m);
+    let back = dump::read_radiosity(f, &dump::radiosity_csv(&m, &r.exitance, &lux), n).unwrap();
     assert_eq!(back.exitance, r.exitance);
-    assert_eq!(back.direct_lux, r.direct_lux);
-    assert_eq!(back.log, r.log);
-    assert!(dump::from_dump(&dir, 3).is_err());
-    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(back.illuminance_lux, lux);
+    let direct = dump::direct_csv(&m, &r.direct_lux);
+    assert_eq!(dump::read_direct(f, &direct, n).unwrap(), r.direct_lux);
+    assert_eq!(
+        dump::read_convergence(f, &dump::convergence_csv(&r.log)).unwrap(),
+        r.log
+    );
+    assert!(dump::read_direct(f, &direct, 3).is_err());
 }
 
 /// Not a check: prints where the pair work's time goes (kernels, visibility), for

@@ -194,6 +194,15 @@ fn stale_dumps_are_refused_and_fresh_ones_reproduce() {
     assert_eq!(read("from-s.csv"), read("fresh.csv"));
     assert_eq!(read("from-r.csv"), read("fresh.csv"));
     assert_eq!(read("from-r.png"), read("fresh.png"));
+    // One schema per file, whichever command wrote it: the same version line and columns.
+    for f in ["direct.csv", "radiosity.csv", "convergence.csv"] {
+        let head = |dump: &str| -> Vec<String> {
+            let text = std::fs::read_to_string(d.join(dump).join(f)).unwrap();
+            text.lines().take(2).map(str::to_string).collect()
+        };
+        assert_eq!(head("s"), head("r"), "{f}");
+        assert!(head("s")[0].starts_with("# candela_artifact: "), "{f}");
+    }
 
     for (text, what) in [
         (room(0.6, 1.0, 0.5), "luminaire `lamp`"),

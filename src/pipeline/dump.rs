@@ -7,18 +7,18 @@
 //! | `luminaire-NAME-fit.json`, `-fit-residuals.csv`, `-fit-polar.svg` | fit | Legendre fit (auto degree), residuals at the measured angles, fit over measurement |
 //! | `mesh.obj`, `mesh.json` | mesh | patches (the JSON reads back exactly) |
 //! | `direct.csv` | direct | `patch,object,direct_lux` |
-//! | `radiosity.csv` | solve | `patch,object,exitance_{r,g,b}_lm_m2,illuminance_lux` |
-//! | `convergence.csv`, `.svg` | solve + gate | one row per checkpoint (see [`crate::render::gate`]) |
+//! | `radiosity.csv` | solve | `patch,object,area_m2,exitance_{r,g,b}_lm_m2,illuminance_lux` |
+//! | `convergence.csv` | solve | the solver's log: `iteration,elapsed_s,unshot_fraction,error_estimate` |
+//! | `gate.csv`, `convergence.svg` | render | the histogram gate, one row per checkpoint (see [`crate::render::gate`]) |
 //! | `fingerprint.json` | all | what the dump was computed from ([`super::fingerprint`]); `--from` refuses a dump whose fingerprint differs from the scene's |
 //! | `histogram.csv` | render | 256 log bins of luminance per region |
 //! | `render.png`, `render.hdr` | render | tone-mapped picture; linear luminance, cd/m^2 |
 //! | `falsecolor-luminance.png`, `falsecolor-illuminance.png` | render | false colour |
 //!
-//! Numbers in `direct.csv` and `radiosity.csv` are written in Rust's shortest round-trip
-//! form (`-0` as `0`), so `--from` reads back exactly the values the solve produced.
-//! `render --from` also reads a `solve --dump` (its radiosity.csv has the columns
-//! `patch,object,area_m2,exitance_{r,g,b},direct_{r,g,b}`; illuminance is then exitance over
-//! reflectance, and the direct illuminance of its direct.csv on black patches).
+//! `direct.csv`, `radiosity.csv` and `convergence.csv` have one schema each, whichever
+//! command wrote them, with a first line naming the artifact and its version
+//! ([`crate::radiosity::dump`]), so `render --from` reads a `solve --dump` and `solve --from`
+//! a `render --dump`. Their numbers read back to the same bits.
 //! Nothing is computed for a dump that was not asked for. The readers for `--from` are in
 //! [`super::restart`].
 
@@ -30,11 +30,11 @@ use super::report::histogram_csv;
 use super::stages::Outputs;
 use crate::mesh::Mesh;
 use crate::photometry::Distribution;
-use crate::radiosity::{Direct, Radiosity};
+use crate::radiosity::Radiosity;
+use crate::radiosity::dump::{self as rd, num};
 use crate::render::falsecolor::{self, Quantity};
 use crate::render::gate::Gate;
 use crate::render::histogram::{Histogram, RegionMask};
-use crate::render::shade::luma;
 use crate::render::{Frame, Visibility, output, tonemap};
 
 /// The files of a dump, collected in memory and committed with the run's other outputs.
@@ -42,11 +42,6 @@ use crate::render::{Frame, Visibility, output, tonemap};
 pub struct Dump {
     dir: Option<PathBuf>,
     files: Vec<(String, Vec<u8>)>,
-}
-
-/// A float in shortest round-trip form, `-0` as `0`.
-pub fn num(x: f64) -> String {
-    if x == 0.0 { "0".into() } else { format!("{x}") }
 }
 
 /// A file name part from a luminaire name: letters, digits, `-`, `_`, `.`; others `_`.
@@ -57,24 +52,6 @@ fn safe(name: &str) -> String {
                 c
             } else {
                 '_'
-            }
-        })
-        .collect()
-}
-
-/// Total illuminance per patch: exitance / reflectance (photometric), or the direct
-/// illuminance where a patch reflects nothing (its exitance says nothing about what falls
-/// on it).
-pub fn illuminance_of(mesh: &Mesh, r: &Radiosity) -> Vec<f64> {
-    mesh.patches
-        .iter()
-        .enumerate()
-        .map(|(i, p)| {
-            let rho = luma(p.reflectance);
-            if rho > 0.0 {
-                luma(r.exitance[i]) / rho
-            } else {
-                r.direct_lux.get(i).copied().unwrap_or(0.0)
             }
         })
         .collect()
@@ -165,44 +142,26 @@ impl Dump {
         self.add("mesh.json", crate::mesh::dump::to_json(mesh));
     }
 
-    /// direct.csv.
-    pub fn direct(&mut self, mesh: &Mesh, d: &Direct) {
+    /// direct.csv, radiosity.csv and convergence.csv: one schema each, whichever command
+    /// solved ([`crate::radiosity::dump`]).
+    pub fn solved(&mut self, mesh: &Mesh, r: &Radiosity) {
         if !self.enabled() {
             return;
         }
-        let mut s = String::from("patch,object,direct_lux\n");
-        for (i, (p, e)) in mesh.patches.iter().zip(&d.lux).enumerate() {
-            s.push_str(&format!(
-                "{i},{},{}\n",
-                object_name(mesh, p.object),
-                num(*e)
-            ));
-        }
-        self.add("direct.csv", s);
+        self.add(rd::DIRECT.file, rd::direct_csv(mesh, &r.direct_lux));
+        self.add(
+            rd::RADIOSITY.file,
+            rd::radiosity_csv(mesh, &r.exitance, &r.illuminance_lux(mesh)),
+        );
+        self.add(rd::CONVERGENCE.file, rd::convergence_csv(&r.log));
     }
 
-    /// radiosity.csv, convergence.csv and convergence.svg.
-    pub fn solved(&mut self, mesh: &Mesh, r: &Radiosity, gate: &Gate) {
+    /// The render's gate: gate.csv (one row per checkpoint) and convergence.svg.
+    pub fn gate(&mut self, gate: &Gate) {
         if !self.enabled() {
             return;
         }
-        let lux = illuminance_of(mesh, r);
-        let mut s = String::from(
-            "patch,object,exitance_r_lm_m2,exitance_g_lm_m2,exitance_b_lm_m2,illuminance_lux\n",
-        );
-        for (i, p) in mesh.patches.iter().enumerate() {
-            let m = r.exitance[i];
-            s.push_str(&format!(
-                "{i},{},{},{},{},{}\n",
-                object_name(mesh, p.object),
-                num(m[0]),
-                num(m[1]),
-                num(m[2]),
-                num(lux[i])
-            ));
-        }
-        self.add("radiosity.csv", s);
-        self.add("convergence.csv", gate.csv());
+        self.add("gate.csv", gate.csv());
         self.add("convergence.svg", convergence_svg(gate));
     }
 
@@ -251,18 +210,6 @@ impl Dump {
         self.add(fingerprint::FILE, f.to_json());
     }
 
-    /// The solve's direct.csv, radiosity.csv and convergence.csv
-    /// ([`crate::radiosity::dump`]).
-    pub fn solve_dumps(&mut self, mesh: &Mesh, r: &Radiosity) {
-        if !self.enabled() {
-            return;
-        }
-        use crate::radiosity::dump as rd;
-        self.add("direct.csv", rd::direct_csv(r, mesh));
-        self.add("radiosity.csv", rd::radiosity_csv(r, mesh));
-        self.add("convergence.csv", rd::convergence_csv(&r.log));
-    }
-
     /// Queue every file into `out` under the dump folder.
     pub fn commit_into(&self, out: &mut Outputs) {
         if let Some(dir) = &self.dir {
@@ -271,11 +218,4 @@ impl Dump {
             }
         }
     }
-}
-
-fn object_name(mesh: &Mesh, o: u32) -> &str {
-    mesh.objects
-        .get(o as usize)
-        .map(String::as_str)
-        .unwrap_or("unknown")
 }

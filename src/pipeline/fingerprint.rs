@@ -3,10 +3,10 @@
 //!
 //! The parts: the geometry of each object of the scene's unrefined mesh (the room's faces
 //! are objects too), the reflectance of each, every luminaire's file contents and its
-//! placement (position, rotation, flux scale), and the `[mesh]` settings. The solve's
+//! placement (position, rotation, flux scale), the TILT file an IES file names, and the
+//! `[mesh]` settings. The solve's
 //! settings (stop rule, solver) are not parts: a restart reuses the solve it is given, and
 //! a `solve` dump must feed `render --from` although the two commands stop differently.
-//! A TILT file a luminaire names is not hashed (its IES file is).
 //!
 //! `fingerprint.json` holds them:
 //! `{"candela_artifact": "fingerprint", "version": 1, "parts": {"geometry:table": "…", …}}`.
@@ -60,7 +60,7 @@ fn hex(text: &str) -> String {
 
 impl Fingerprint {
     /// The fingerprint of `scene` (read from `scene_file`): meshes it coarsely and reads
-    /// every luminaire file's bytes (without parsing them).
+    /// every luminaire's files (the loader says which: a TILT file is one).
     pub fn of_scene(scene: &Scene, scene_file: &Path) -> Result<Fingerprint, PipelineError> {
         let mesh = crate::mesh::build(scene).map_err(|e| PipelineError::in_file(scene_file, e))?;
         let mut geometry: BTreeMap<String, String> = BTreeMap::new();
@@ -88,14 +88,19 @@ impl Fingerprint {
             parts.insert(format!("reflectance:{name}"), hex(&text));
         }
         for l in &scene.luminaires {
-            let bytes = std::fs::read(&l.file).map_err(|source| LoadError::Io {
-                file: l.file.clone(),
-                source,
-            })?;
-            parts.insert(
-                format!("luminaire-file:{}", l.name),
-                format!("{:016x}", fnv1a(&bytes)),
-            );
+            // Every file the loader reads for it: the photometric file, then a TILT file.
+            let loaded = crate::photometry::load(&l.file, &Default::default())?;
+            for (k, file) in loaded.files_read.iter().enumerate() {
+                let bytes = std::fs::read(file).map_err(|source| LoadError::Io {
+                    file: file.clone(),
+                    source,
+                })?;
+                let kind = if k == 0 { "file" } else { "tilt" };
+                parts.insert(
+                    format!("luminaire-{kind}:{}", l.name),
+                    format!("{:016x}", fnv1a(&bytes)),
+                );
+            }
             let placement = format!(
                 "{:?} {:?} {:?}",
                 l.position_m.to_array(),
@@ -192,6 +197,7 @@ fn describe(key: &str) -> String {
         "geometry" => format!("the geometry of `{name}`"),
         "reflectance" => format!("the reflectance of `{name}`"),
         "luminaire-file" => format!("the photometric file of luminaire `{name}`"),
+        "luminaire-tilt" => format!("the TILT file of luminaire `{name}`"),
         "luminaire-placement" => {
             format!("the position, rotation or flux scale of luminaire `{name}`")
         }

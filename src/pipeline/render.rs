@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use glam::DVec3;
 
 use super::checkpoint::GateCheckpoint;
-use super::dump::{self, Dump};
+use super::dump::Dump;
 use super::error::RunWarning;
 use super::fingerprint::Fingerprint;
 use super::report::{RunReport, Timings};
@@ -228,7 +228,6 @@ fn solve_gated(
     progress(&format!("direct light on {} patches", mesh.patches.len()));
     let geom = t.time("geometry", || stages::geometry(&mesh, points, scene));
     let direct = t.time("direct", || stages::direct(&geom, &luminaires));
-    dump.direct(&mesh, &direct);
 
     let (hist_t, err_t) = thresholds(&settings.stop);
     let (result, mut gate) = {
@@ -283,9 +282,10 @@ fn solve_gated(
             message,
         });
     }
-    dump.solved(&mesh, &result, &gate);
+    dump.solved(&mesh, &result);
+    dump.gate(&gate);
     Ok(Solved {
-        illuminance_lux: dump::illuminance_of(&mesh, &result),
+        illuminance_lux: result.illuminance_lux(&mesh),
         iterations: Some(result.work.iterations as usize),
         last: log.last().map(|l| (l.unshot_fraction, l.error_estimate)),
         exitance: result.exitance,

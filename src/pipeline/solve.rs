@@ -199,7 +199,7 @@ pub fn solve_with(req: &SolveRequest, progress: Progress) -> Result<SolveOutcome
         outputs.add_main(out.clone(), stages::grid_csv(&g.values));
     }
     dump_files.mesh(&mesh);
-    dump_files.solve_dumps(&mesh, &rad);
+    dump_files.solved(&mesh, &rad);
     dump_files.commit_into(&mut outputs);
 
     let report = make_report(req, &geom, luminaires.len(), &rad, grid_rays, &t, &grids);

@@ -1,92 +1,149 @@
-//! The solve's dumps (`--dump DIR`) and reading them back (`--from DIR`).
+//! The per-patch dumps and the convergence log: one schema per file, whichever command
+//! (`solve --dump` or `render --dump`) wrote it, one writer and one typed reader each.
 //!
-//! * `direct.csv`: `patch,object,lux,direct_r,direct_g,direct_b` (direct illuminance and the
-//!   exitance it causes, lm/m^2).
-//! * `radiosity.csv`: `patch,object,area_m2,exitance_r,exitance_g,exitance_b,direct_r,
-//!   direct_g,direct_b`.
-//! * `convergence.csv`: `iteration,elapsed_s,unshot_fraction,error_estimate`. The only
-//!   dump whose bytes change from run to run (the elapsed times).
+//! Every file starts with a line naming the artifact and its version, as the JSON
+//! artifacts do (`"candela_artifact": "mesh", "version": 1`), then the column header:
 //!
-//! Numbers are written with Rust's shortest round-trip formatting (so reading back gives
-//! the same bits), `-0` as `0`.
+//! * `direct.csv`: `# candela_artifact: direct, version: 1`, then
+//!   `patch,object,direct_lux` (the direct stage's illuminance).
+//! * `radiosity.csv`: `# candela_artifact: radiosity, version: 1`, then
+//!   `patch,object,area_m2,exitance_r_lm_m2,exitance_g_lm_m2,exitance_b_lm_m2,illuminance_lux`
+//!   (illuminance by the one rule, [`super::result::illuminance_lux`]).
+//! * `convergence.csv`: `# candela_artifact: convergence, version: 1`, then
+//!   `iteration,elapsed_s,unshot_fraction,error_estimate` (the solver's log). The only one
+//!   whose bytes change from run to run (the elapsed times).
+//!
+//! Numbers are written in Rust's shortest round-trip form, so reading back gives the same
+//! bits; `-0` is written `0`, NaN `NaN` and infinities `inf`/`-inf` (a value the solver did
+//! not have is never written as a number it did not compute). A file without the header
+//! line (a dump of an older candela) or of another version is refused at its line 1.
 
 use std::fmt::Write as _;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-use super::result::{EnergyBalance, LogEntry, Radiosity, Work};
-use super::stop::StopReason;
+use super::result::LogEntry;
 use crate::mesh::Mesh;
 
-/// A dump that does not read back: file, line (1-based) and what is wrong.
+/// The header lines of one CSV artifact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Artifact {
+    /// The file name inside a dump folder.
+    pub file: &'static str,
+    /// The artifact name of the first line.
+    pub name: &'static str,
+    /// The schema version.
+    pub version: u32,
+    /// The column names of the second line.
+    pub columns: &'static [&'static str],
+}
+
+/// `direct.csv`.
+pub const DIRECT: Artifact = Artifact {
+    file: "direct.csv",
+    name: "direct",
+    version: 1,
+    columns: &["patch", "object", "direct_lux"],
+};
+
+/// `radiosity.csv`.
+pub const RADIOSITY: Artifact = Artifact {
+    file: "radiosity.csv",
+    name: "radiosity",
+    version: 1,
+    columns: &[
+        "patch",
+        "object",
+        "area_m2",
+        "exitance_r_lm_m2",
+        "exitance_g_lm_m2",
+        "exitance_b_lm_m2",
+        "illuminance_lux",
+    ],
+};
+
+/// `convergence.csv`.
+pub const CONVERGENCE: Artifact = Artifact {
+    file: "convergence.csv",
+    name: "convergence",
+    version: 1,
+    columns: &[
+        "iteration",
+        "elapsed_s",
+        "unshot_fraction",
+        "error_estimate",
+    ],
+};
+
+impl Artifact {
+    /// The first line, without its newline.
+    pub fn version_line(&self) -> String {
+        format!(
+            "# candela_artifact: {}, version: {}",
+            self.name, self.version
+        )
+    }
+
+    fn header(&self) -> String {
+        format!("{}\n{}\n", self.version_line(), self.columns.join(","))
+    }
+}
+
+/// A dump file that does not read back: file, line and column (1-based) and what is wrong.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{file}:{line}: error: {message}")]
+#[error("{}:{line}:{column}: {message}", file.display())]
 pub struct DumpError {
     /// The file.
-    pub file: String,
+    pub file: PathBuf,
     /// 1-based line.
     pub line: usize,
+    /// 1-based column.
+    pub column: usize,
     /// What is wrong.
     pub message: String,
 }
 
-fn num(x: f64) -> String {
-    let x = x + 0.0;
-    if x.is_finite() {
-        format!("{x}")
-    } else {
-        "0".into()
-    }
+/// A dump number: shortest round-trip form, `-0` as `0`, NaN as `NaN`, `inf`, `-inf`.
+pub fn num(x: f64) -> String {
+    if x == 0.0 { "0".into() } else { format!("{x}") }
 }
 
 fn object(mesh: &Mesh, i: usize) -> &str {
     mesh.objects
         .get(mesh.patches[i].object as usize)
         .map(String::as_str)
-        .unwrap_or("")
+        .unwrap_or("unknown")
 }
 
-/// `direct.csv`.
-pub fn direct_csv(rad: &Radiosity, mesh: &Mesh) -> String {
-    let mut s = String::from("patch,object,lux,direct_r,direct_g,direct_b\n");
-    for (i, (e, m)) in rad.direct_lux.iter().zip(&rad.direct_exitance).enumerate() {
-        let _ = writeln!(
-            s,
-            "{i},{},{},{},{},{}",
-            object(mesh, i),
-            num(*e),
-            num(m[0]),
-            num(m[1]),
-            num(m[2])
-        );
+/// `direct.csv` from the direct stage's illuminance per patch.
+pub fn direct_csv(mesh: &Mesh, direct_lux: &[f64]) -> String {
+    let mut s = DIRECT.header();
+    for (i, e) in direct_lux.iter().enumerate() {
+        let _ = writeln!(s, "{i},{},{}", object(mesh, i), num(*e));
     }
     s
 }
 
-/// `radiosity.csv`.
-pub fn radiosity_csv(rad: &Radiosity, mesh: &Mesh) -> String {
-    let mut s = String::from(
-        "patch,object,area_m2,exitance_r,exitance_g,exitance_b,direct_r,direct_g,direct_b\n",
-    );
-    for (i, (b, d)) in rad.exitance.iter().zip(&rad.direct_exitance).enumerate() {
+/// `radiosity.csv` from the exitance and the illuminance per patch.
+pub fn radiosity_csv(mesh: &Mesh, exitance: &[[f64; 3]], illuminance_lux: &[f64]) -> String {
+    let mut s = RADIOSITY.header();
+    for (i, (m, e)) in exitance.iter().zip(illuminance_lux).enumerate() {
         let _ = writeln!(
             s,
-            "{i},{},{},{},{},{},{},{},{}",
+            "{i},{},{},{},{},{},{}",
             object(mesh, i),
             num(mesh.patches[i].area_m2),
-            num(b[0]),
-            num(b[1]),
-            num(b[2]),
-            num(d[0]),
-            num(d[1]),
-            num(d[2])
+            num(m[0]),
+            num(m[1]),
+            num(m[2]),
+            num(*e)
         );
     }
     s
 }
 
-/// `convergence.csv`.
+/// `convergence.csv` from the solver's log.
 pub fn convergence_csv(log: &[LogEntry]) -> String {
-    let mut s = String::from("iteration,elapsed_s,unshot_fraction,error_estimate\n");
+    let mut s = CONVERGENCE.header();
     for e in log {
         let _ = writeln!(
             s,
@@ -100,135 +157,172 @@ pub fn convergence_csv(log: &[LogEntry]) -> String {
     s
 }
 
-fn rows(file: &str, text: &str, want: &[&str]) -> Result<Vec<Vec<String>>, DumpError> {
+/// One data line of a dump file: its line number and its fields with their columns.
+struct Row<'a> {
+    line: usize,
+    fields: Vec<(usize, &'a str)>,
+}
+
+impl Row<'_> {
+    fn error(&self, file: &Path, k: usize, message: String) -> DumpError {
+        DumpError {
+            file: file.to_path_buf(),
+            line: self.line,
+            column: self.fields[k].0,
+            message,
+        }
+    }
+
+    /// Field `k` as a number (`NaN` and `inf` read back as written).
+    fn number(&self, file: &Path, k: usize) -> Result<f64, DumpError> {
+        let f = self.fields[k].1;
+        f.parse()
+            .map_err(|_| self.error(file, k, format!("`{f}` is not a number")))
+    }
+}
+
+/// The data lines of `text`, after checking its version line and column header against
+/// `artifact`: the one CSV reader of the dumps.
+fn rows<'a>(file: &Path, text: &'a str, artifact: &Artifact) -> Result<Vec<Row<'a>>, DumpError> {
+    let at = |line: usize, message: String| DumpError {
+        file: file.to_path_buf(),
+        line,
+        column: 1,
+        message,
+    };
     let mut lines = text.lines();
-    let header = lines.next().unwrap_or("");
-    let cols: Vec<&str> = header.split(',').collect();
-    if cols != want {
-        return Err(DumpError {
-            file: file.into(),
-            line: 1,
-            message: format!("expected the header `{}`", want.join(",")),
-        });
+    let first = lines.next().unwrap_or("");
+    let want = artifact.version_line();
+    if first != want {
+        let why = if first.starts_with("# candela_artifact:") {
+            format!("expected `{want}`, found `{first}`")
+        } else {
+            format!(
+                "expected the line `{want}`: this is not a {} dump of this candela \
+                 (an older dump has no such line; dump it again)",
+                artifact.file
+            )
+        };
+        return Err(at(1, why));
+    }
+    let columns = artifact.columns.join(",");
+    let second = lines.next().unwrap_or("");
+    if second != columns {
+        return Err(at(
+            2,
+            format!("expected the columns `{columns}`, found `{second}`"),
+        ));
     }
     let mut out = Vec::new();
     for (k, l) in lines.enumerate() {
+        let line = k + 3;
         if l.trim().is_empty() {
             continue;
         }
-        let f: Vec<String> = l.split(',').map(str::to_string).collect();
-        if f.len() != want.len() {
-            return Err(DumpError {
-                file: file.into(),
-                line: k + 2,
-                message: format!("expected {} fields, found {}", want.len(), f.len()),
-            });
+        let mut fields = Vec::with_capacity(artifact.columns.len());
+        let mut column = 1;
+        for f in l.split(',') {
+            fields.push((column, f));
+            column += f.len() + 1;
         }
-        out.push(f);
+        if fields.len() != artifact.columns.len() {
+            return Err(at(
+                line,
+                format!(
+                    "expected {} fields, found {}",
+                    artifact.columns.len(),
+                    fields.len()
+                ),
+            ));
+        }
+        out.push(Row { line, fields });
     }
     Ok(out)
 }
 
-fn parse_f(file: &str, line: usize, s: &str) -> Result<f64, DumpError> {
-    s.parse::<f64>()
-        .ok()
-        .filter(|v| v.is_finite())
-        .ok_or_else(|| DumpError {
-            file: file.into(),
-            line,
-            message: format!("`{s}` is not a finite number"),
-        })
+/// The rows of a per-patch file: one per patch, in patch order, `patches` in all.
+fn patch_rows<'a>(
+    file: &Path,
+    text: &'a str,
+    artifact: &Artifact,
+    patches: usize,
+) -> Result<Vec<Row<'a>>, DumpError> {
+    let rows = rows(file, text, artifact)?;
+    for (i, r) in rows.iter().enumerate() {
+        if r.fields[0].1.parse::<usize>().ok() != Some(i) {
+            return Err(r.error(
+                file,
+                0,
+                format!("expected patch {i}, found `{}`", r.fields[0].1),
+            ));
+        }
+    }
+    if rows.len() != patches {
+        return Err(DumpError {
+            file: file.to_path_buf(),
+            line: rows.last().map_or(3, |r| r.line + 1),
+            column: 1,
+            message: format!("{} patches, but the mesh has {patches}", rows.len()),
+        });
+    }
+    Ok(rows)
 }
 
-/// Read `radiosity.csv` and `direct.csv` (and `convergence.csv` if present) back from a
-/// dump folder. `patches` is the mesh's patch count, which the dump must match. The energy
-/// balance and work counters are not dumped and come back empty.
-pub fn from_dump(dir: &Path, patches: usize) -> Result<Radiosity, DumpError> {
-    let read = |name: &str| {
-        std::fs::read_to_string(dir.join(name)).map_err(|e| DumpError {
-            file: dir.join(name).display().to_string(),
-            line: 0,
-            message: e.to_string(),
-        })
-    };
-    let rname = dir.join("radiosity.csv").display().to_string();
-    let dname = dir.join("direct.csv").display().to_string();
-    let r = rows(
-        &rname,
-        &read("radiosity.csv")?,
-        &[
-            "patch",
-            "object",
-            "area_m2",
-            "exitance_r",
-            "exitance_g",
-            "exitance_b",
-            "direct_r",
-            "direct_g",
-            "direct_b",
-        ],
-    )?;
-    let d = rows(
-        &dname,
-        &read("direct.csv")?,
-        &["patch", "object", "lux", "direct_r", "direct_g", "direct_b"],
-    )?;
-    for (name, n) in [(&rname, r.len()), (&dname, d.len())] {
-        if n != patches {
-            return Err(DumpError {
-                file: name.clone(),
-                line: n + 1,
-                message: format!("{n} patches, but the mesh has {patches}"),
-            });
-        }
-    }
-    let mut rad = Radiosity {
-        exitance: Vec::with_capacity(patches),
-        direct_exitance: Vec::with_capacity(patches),
-        direct_lux: Vec::with_capacity(patches),
-        ambient: [0.0; 3],
-        log: Vec::new(),
-        balance: EnergyBalance::default(),
-        work: Work::default(),
-        solver: "dump",
-        stop_reason: StopReason::Exact,
-    };
-    for (k, (rr, dr)) in r.iter().zip(&d).enumerate() {
-        let line = k + 2;
-        let f = |row: &Vec<String>, c: usize, file: &str| parse_f(file, line, &row[c]);
-        rad.exitance
-            .push([f(rr, 3, &rname)?, f(rr, 4, &rname)?, f(rr, 5, &rname)?]);
-        rad.direct_exitance
-            .push([f(rr, 6, &rname)?, f(rr, 7, &rname)?, f(rr, 8, &rname)?]);
-        rad.direct_lux.push(f(dr, 2, &dname)?);
-    }
-    if let Ok(text) = std::fs::read_to_string(dir.join("convergence.csv")) {
-        let cname = dir.join("convergence.csv").display().to_string();
-        for (k, row) in rows(
-            &cname,
-            &text,
-            &[
-                "iteration",
-                "elapsed_s",
-                "unshot_fraction",
-                "error_estimate",
-            ],
-        )?
+/// Read `direct.csv` (`text`, from `file`): the direct illuminance per patch, which must
+/// be a number >= 0 (the direct stage gives nothing else, and a solve restarted from a NaN
+/// would spread it to every patch).
+pub fn read_direct(file: &Path, text: &str, patches: usize) -> Result<Vec<f64>, DumpError> {
+    patch_rows(file, text, &DIRECT, patches)?
         .iter()
-        .enumerate()
-        {
-            let line = k + 2;
-            rad.log.push(LogEntry {
-                iteration: row[0].parse().map_err(|_| DumpError {
-                    file: cname.clone(),
-                    line,
-                    message: format!("`{}` is not an iteration count", row[0]),
-                })?,
-                elapsed_s: parse_f(&cname, line, &row[1])?,
-                unshot_fraction: parse_f(&cname, line, &row[2])?,
-                error_estimate: parse_f(&cname, line, &row[3])?,
-            });
-        }
+        .map(|r| {
+            let v = r.number(file, 2)?;
+            if v >= 0.0 {
+                Ok(v)
+            } else {
+                Err(r.error(file, 2, format!("illuminance `{v}` must be a number >= 0")))
+            }
+        })
+        .collect()
+}
+
+/// What `radiosity.csv` holds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RadiosityDump {
+    /// Exitance per patch and channel, lm/m^2.
+    pub exitance: Vec<[f64; 3]>,
+    /// Illuminance per patch, lx.
+    pub illuminance_lux: Vec<f64>,
+}
+
+/// Read `radiosity.csv` (`text`, from `file`).
+pub fn read_radiosity(file: &Path, text: &str, patches: usize) -> Result<RadiosityDump, DumpError> {
+    let rows = patch_rows(file, text, &RADIOSITY, patches)?;
+    let mut out = RadiosityDump {
+        exitance: Vec::with_capacity(patches),
+        illuminance_lux: Vec::with_capacity(patches),
+    };
+    for r in &rows {
+        out.exitance
+            .push([r.number(file, 3)?, r.number(file, 4)?, r.number(file, 5)?]);
+        out.illuminance_lux.push(r.number(file, 6)?);
     }
-    Ok(rad)
+    Ok(out)
+}
+
+/// Read `convergence.csv` (`text`, from `file`): the solver's log.
+pub fn read_convergence(file: &Path, text: &str) -> Result<Vec<LogEntry>, DumpError> {
+    rows(file, text, &CONVERGENCE)?
+        .iter()
+        .map(|r| {
+            let it = r.fields[0].1;
+            Ok(LogEntry {
+                iteration: it
+                    .parse()
+                    .map_err(|_| r.error(file, 0, format!("`{it}` is not an iteration count")))?,
+                elapsed_s: r.number(file, 1)?,
+                unshot_fraction: r.number(file, 2)?,
+                error_estimate: r.number(file, 3)?,
+            })
+        })
+        .collect()
 }

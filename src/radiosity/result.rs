@@ -4,6 +4,7 @@
 use serde::Serialize;
 
 use super::stop::StopReason;
+use crate::mesh::Mesh;
 
 /// Luminous weights of the three channels (Rec. 709 Y): a white source's light, reflected
 /// by an RGB reflectance, carries `Σ w_c ρ_c` of its lumens. They sum to 1, so a grey scene
@@ -149,7 +150,8 @@ pub struct Radiosity {
     pub balance: EnergyBalance,
     /// Work counters.
     pub work: Work,
-    /// `none` (nothing reflects), `progressive` or `conjugate-gradient`.
+    /// `none` (nothing reflects), or the [`super::Solver::name`] of the solver that ran:
+    /// `progressive`, `cg` or `hierarchical`.
     pub solver: &'static str,
     /// Why the solver stopped.
     pub stop_reason: StopReason,
@@ -164,4 +166,33 @@ impl Radiosity {
             .map(|(b, r)| std::array::from_fn(|c| b[c] + r[c] * self.ambient[c]))
             .collect()
     }
+
+    /// Illuminance per patch, lx ([`illuminance_lux`] with this solve's direct stage).
+    pub fn illuminance_lux(&self, mesh: &Mesh) -> Vec<f64> {
+        illuminance_lux(mesh, &self.exitance, Some(&self.direct_lux))
+    }
+}
+
+/// Illuminance per patch, lx, from its exitance: the one rule that the dumps, `--from` and
+/// the false-colour pictures share.
+///
+/// A diffuse patch reflects `M = ρ E`, so `E = luminous(M) / luminous(ρ)`. A black patch
+/// (luminous ρ = 0) reflects nothing, so its exitance says nothing about what falls on it;
+/// it gets its direct illuminance `direct_lux[i]`, the part known without the light other
+/// patches send it (so it is a lower bound there), or 0 when the caller has no direct stage
+/// (a gate checkpoint, which looks at luminance only).
+pub fn illuminance_lux(mesh: &Mesh, exitance: &[[f64; 3]], direct_lux: Option<&[f64]>) -> Vec<f64> {
+    mesh.patches
+        .iter()
+        .zip(exitance)
+        .enumerate()
+        .map(|(i, (p, m))| {
+            let rho = luminous(&p.reflectance);
+            if rho > 0.0 {
+                luminous(m) / rho
+            } else {
+                direct_lux.and_then(|d| d.get(i)).copied().unwrap_or(0.0)
+            }
+        })
+        .collect()
 }

@@ -53,6 +53,19 @@ pub enum Solver {
     Hierarchical,
 }
 
+impl Solver {
+    /// The solver's name, as `--solver`, `[solve] solver` and the reports spell it: `auto`,
+    /// `cg`, `hierarchical`, `progressive`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Solver::Auto => "auto",
+            Solver::Progressive => "progressive",
+            Solver::ConjugateGradient => "cg",
+            Solver::Hierarchical => "hierarchical",
+        }
+    }
+}
+
 /// Above this many patches `Solver::Auto` solves on the hierarchy: below it the dense
 /// matrix is affordable (under a second) and exact to the kernels' own accuracy.
 pub const DENSE_MAX_PATCHES: usize = 2500;
@@ -201,7 +214,15 @@ pub fn solve(
             pair_work_into(&pw, &mut work);
             work.links = h.links;
             let linked_s = start.elapsed().as_secs_f64();
-            conjugate_gradient(&ctx, opts, gate, &h, work, "hierarchical", linked_s)
+            conjugate_gradient(
+                &ctx,
+                opts,
+                gate,
+                &h,
+                work,
+                Solver::Hierarchical.name(),
+                linked_s,
+            )
         }
         _ => {
             let start = Instant::now();
@@ -216,7 +237,7 @@ pub fn solve(
                 gate,
                 &dense,
                 work,
-                "conjugate-gradient",
+                Solver::ConjugateGradient.name(),
                 built_s,
             )
         }
@@ -496,7 +517,7 @@ fn progressive(ctx: &Ctx, opts: &SolveOptions, mut gate: Option<&mut dyn Checkpo
             reflected_roundoff_lm: roundoff,
         },
         work,
-        solver: "progressive",
+        solver: Solver::Progressive.name(),
         stop_reason: reason,
     }
 }
