@@ -6,12 +6,13 @@
 use std::path::Path;
 use std::process::ExitCode;
 
-use candela::photometry::{self, LoadOptions};
+use candela::input::{self, LoadOptions};
+use candela::photometry;
 
 fn main() -> ExitCode {
     let mut code = ExitCode::SUCCESS;
     for arg in std::env::args().skip(1) {
-        match photometry::load(Path::new(&arg), &LoadOptions::default()) {
+        match input::load(Path::new(&arg), &LoadOptions::default()) {
             Ok(loaded) => {
                 let flux_lm = photometry::flux::luminous_flux_lm(&loaded.distribution);
                 println!("{arg}: {flux_lm:.1} lm ({:?})", loaded.format);

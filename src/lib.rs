@@ -13,20 +13,21 @@
 //!
 //! # Read a photometric file and print its flux
 //!
-//! [`photometry::load`] reads IES (with its TILT file), EULUMDAT, the JSON dumps, fit JSON
+//! [`input::load`] reads IES (with its TILT file), EULUMDAT, the JSON dumps, fit JSON
 //! and goniophotometer logs, by extension or content:
 //!
 //! ```
 //! use std::path::Path;
-//! use candela::photometry::{self, LoadOptions};
+//! use candela::input::{self, LoadOptions};
+//! use candela::photometry;
 //!
 //! let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/render/isotropic_1000cd.ies");
-//! let loaded = photometry::load(&path, &LoadOptions::default())?;
+//! let loaded = input::load(&path, &LoadOptions::default())?;
 //! let flux_lm = photometry::flux::luminous_flux_lm(&loaded.distribution);
 //! println!("{}: {flux_lm:.1} lm", path.display());
 //! // 1000 cd in every direction: 4 pi 1000 lm.
 //! assert!((flux_lm - 4000.0 * std::f64::consts::PI).abs() < 1e-6 * flux_lm);
-//! # Ok::<(), photometry::LoadError>(())
+//! # Ok::<(), input::LoadError>(())
 //! ```
 //!
 //! # From a scene file to grid illuminance
@@ -72,6 +73,7 @@ pub mod cli;
 pub mod compare;
 pub mod datasheet;
 pub mod fit;
+pub mod input;
 pub mod mesh;
 pub mod photometry;
 pub mod pipeline;

@@ -246,22 +246,23 @@ fn mesh_errors_carry_one_error_prefix() {
 /// The library's loader returns typed errors that name the file and the place.
 #[test]
 fn photometry_load_errors_are_typed() {
-    use candela::photometry::{self, LoadError, LoadOptions};
+    use candela::input::{self, LoadError, LoadOptions};
+    use candela::photometry;
     let d = test_dir("stage-api-load");
     let missing = d.join("missing.ies");
-    let e = photometry::load(&missing, &LoadOptions::default()).unwrap_err();
+    let e = input::load(&missing, &LoadOptions::default()).unwrap_err();
     assert!(matches!(e, LoadError::Io { .. }), "{e:?}");
     assert_eq!(e.file(), missing.as_path());
     let bad = d.join("bad.ies");
     std::fs::write(&bad, "IESNA:LM-63-2002\nTILT=NONE\n1 1000 1 x\n").unwrap();
-    let e = photometry::load(&bad, &LoadOptions::default()).unwrap_err();
+    let e = input::load(&bad, &LoadOptions::default()).unwrap_err();
     assert!(matches!(e, LoadError::Parse { .. }), "{e:?}");
     assert_eq!(e.pos().map(|p| p.line), Some(3), "{e:?}");
     let forced = LoadOptions {
         symmetry: Some(photometry::Symmetry::Quadrant),
         ..LoadOptions::default()
     };
-    let e = photometry::load(&fixture("render/isotropic_1000cd.ies"), &forced).unwrap_err();
+    let e = input::load(&fixture("render/isotropic_1000cd.ies"), &forced).unwrap_err();
     assert!(
         matches!(e, LoadError::SymmetryNotApplicable { .. }),
         "{e:?}"

@@ -62,9 +62,9 @@ impl CliError {
     }
 }
 
-impl From<&crate::photometry::LoadError> for CliError {
-    fn from(e: &crate::photometry::LoadError) -> Self {
-        use crate::photometry::LoadError;
+impl From<&crate::input::LoadError> for CliError {
+    fn from(e: &crate::input::LoadError) -> Self {
+        use crate::input::LoadError;
         let line = crate::util::gnu_line(e.file(), e.pos(), "error", &e.message());
         match e {
             LoadError::SymmetryNotApplicable { .. } => CliError::with_code(line, 2),
@@ -73,8 +73,8 @@ impl From<&crate::photometry::LoadError> for CliError {
     }
 }
 
-impl From<crate::photometry::LoadError> for CliError {
-    fn from(e: crate::photometry::LoadError) -> Self {
+impl From<crate::input::LoadError> for CliError {
+    fn from(e: crate::input::LoadError) -> Self {
         CliError::from(&e)
     }
 }

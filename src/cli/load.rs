@@ -1,13 +1,13 @@
 //! The CLI's side of loading: the `--symmetry` flag and thin wrappers over
-//! [`crate::photometry::load`] that turn its [`LoadError`] into a [`CliError`].
+//! [`crate::input::load`] that turn its [`LoadError`] into a [`CliError`].
 
 use std::path::Path;
 
 use candela_formats::Warning;
 
 use super::CliError;
+pub use crate::input::{InputFormat, LoadError, Loaded, format_of_extension, sniff};
 use crate::photometry;
-pub use crate::photometry::load::{InputFormat, LoadError, Loaded, format_of_extension, sniff};
 
 /// `--symmetry` of `convert` and `plot`: the symmetry a goniophotometer log is given, or
 /// `auto` to detect it ([`crate::photometry::from_gonio`], step 4). Forcing one averages
@@ -69,18 +69,18 @@ pub fn load(path: &Path) -> Result<Loaded, CliError> {
 
 /// Load a path as a given format (or by extension / content when `None`).
 pub fn load_as(path: &Path, format: Option<InputFormat>) -> Result<Loaded, CliError> {
-    let options = photometry::load::LoadOptions {
+    let options = crate::input::LoadOptions {
         format,
         symmetry: None,
     };
-    photometry::load(path, &options).map_err(|e| CliError::from(&e))
+    crate::input::load(path, &options).map_err(|e| CliError::from(&e))
 }
 
 /// Load a path (format by extension or content) with options.
 pub fn load_with(path: &Path, options: &LoadOptions) -> Result<Loaded, CliError> {
-    let options = photometry::load::LoadOptions {
+    let options = crate::input::LoadOptions {
         format: None,
         symmetry: options.symmetry.forced(),
     };
-    photometry::load(path, &options).map_err(|e| CliError::from(&e))
+    crate::input::load(path, &options).map_err(|e| CliError::from(&e))
 }

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use candela_formats::Pos;
 
 use super::settings::SettingsError;
-use crate::photometry::LoadError;
+use crate::input::LoadError;
 use crate::scene::SceneError;
 
 /// A failed `solve` or `render` run.

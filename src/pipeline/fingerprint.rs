@@ -19,7 +19,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::PipelineError;
-use crate::photometry::LoadError;
+use crate::input::LoadError;
 use crate::scene::Scene;
 
 /// The file name inside a dump folder.
@@ -89,7 +89,7 @@ impl Fingerprint {
         }
         for l in &scene.luminaires {
             // Every file the loader reads for it: the photometric file, then a TILT file.
-            let loaded = crate::photometry::load(&l.file, &Default::default())?;
+            let loaded = crate::input::load(&l.file, &Default::default())?;
             for (k, file) in loaded.files_read.iter().enumerate() {
                 let bytes = std::fs::read(file).map_err(|source| LoadError::Io {
                     file: file.clone(),

@@ -11,7 +11,7 @@ use super::error::RunWarning;
 use super::settings::Settings;
 use super::{PipelineError, mesh_stage};
 use crate::mesh::Mesh;
-use crate::photometry::{self, Distribution};
+use crate::photometry::Distribution;
 use crate::radiosity::grid::{self, GridValue};
 use crate::radiosity::stop::Checkpoint;
 use crate::radiosity::{self, Direct, Geometry, Luminaire, Radiosity};
@@ -49,7 +49,7 @@ pub fn load_luminaires(
 ) -> Result<Vec<(String, Arc<Distribution>, Luminaire)>, PipelineError> {
     let mut out = Vec::new();
     for l in &scene.luminaires {
-        let loaded = photometry::load(&l.file, &photometry::LoadOptions::default())?;
+        let loaded = crate::input::load(&l.file, &crate::input::LoadOptions::default())?;
         warnings.extend(loaded.warnings.iter().map(|w| RunWarning {
             file: Some(loaded.display.clone()),
             pos: w.pos,

@@ -2,6 +2,11 @@
 //! the warnings met on the way, and every file read (for make depfiles; a `TILT=<file>`
 //! counts).
 //!
+//! It sits above both [`crate::photometry`] (the readers of IES, EULUMDAT, the JSON dump
+//! and goniophotometer logs) and [`crate::fit`] (a fit JSON loads as the fit sampled on its
+//! grid), so the dependency runs one way: `input` -> `fit` -> `photometry`, and
+//! `photometry` imports neither.
+//!
 //! The format comes from [`LoadOptions::format`], else the extension (`.ies`, `.ldt`,
 //! `.json`, `.csv`, any case), else the content: `{` starts a JSON dump (a photometry dump
 //! or a fit JSON), an `IESNA`/`IES:` first line or a `TILT=` line means IES, anything else
@@ -11,8 +16,8 @@ use std::path::{Path, PathBuf};
 
 use candela_formats::{ParseError, Pos, Warning, ies, ldt, text};
 
-use super::from_gonio::{GonioError, GonioOptions, from_gonio};
-use super::{Distribution, PhotometryError, Symmetry, dump};
+use crate::photometry::from_gonio::{GonioError, GonioOptions, from_gonio};
+use crate::photometry::{Distribution, PhotometryError, Symmetry, dump};
 
 /// The formats [`load`] knows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -284,7 +289,7 @@ fn read_ies(
             data: Some(data.value),
         };
     }
-    let (d, w) = super::from_ies(&file).map_err(photometry_err(display))?;
+    let (d, w) = crate::photometry::from_ies(&file).map_err(photometry_err(display))?;
     warnings.extend(w);
     Ok((d, warnings))
 }
@@ -292,7 +297,7 @@ fn read_ies(
 fn read_ldt(display: &Path, bytes: &[u8]) -> Result<Read, LoadError> {
     let parsed = ldt::parse(bytes).map_err(|e| LoadError::parse(display, e))?;
     let mut warnings = parsed.warnings;
-    let (d, w) = super::from_ldt(&parsed.value).map_err(photometry_err(display))?;
+    let (d, w) = crate::photometry::from_ldt(&parsed.value).map_err(photometry_err(display))?;
     warnings.extend(w);
     Ok((d, warnings))
 }
