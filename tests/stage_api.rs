@@ -194,6 +194,15 @@ fn stale_dumps_are_refused_and_fresh_ones_reproduce() {
     assert_eq!(read("from-s.csv"), read("fresh.csv"));
     assert_eq!(read("from-r.csv"), read("fresh.csv"));
     assert_eq!(read("from-r.png"), read("fresh.png"));
+    // One schema per file, whichever command wrote it: the same version line and columns.
+    for f in ["direct.csv", "radiosity.csv", "convergence.csv"] {
+        let head = |dump: &str| -> Vec<String> {
+            let text = std::fs::read_to_string(d.join(dump).join(f)).unwrap();
+            text.lines().take(2).map(str::to_string).collect()
+        };
+        assert_eq!(head("s"), head("r"), "{f}");
+        assert!(head("s")[0].starts_with("# candela_artifact: "), "{f}");
+    }
 
     for (text, what) in [
         (room(0.6, 1.0, 0.5), "luminaire `lamp`"),
@@ -237,22 +246,23 @@ fn mesh_errors_carry_one_error_prefix() {
 /// The library's loader returns typed errors that name the file and the place.
 #[test]
 fn photometry_load_errors_are_typed() {
-    use candela::photometry::{self, LoadError, LoadOptions};
+    use candela::input::{self, LoadError, LoadOptions};
+    use candela::photometry;
     let d = test_dir("stage-api-load");
     let missing = d.join("missing.ies");
-    let e = photometry::load(&missing, &LoadOptions::default()).unwrap_err();
+    let e = input::load(&missing, &LoadOptions::default()).unwrap_err();
     assert!(matches!(e, LoadError::Io { .. }), "{e:?}");
     assert_eq!(e.file(), missing.as_path());
     let bad = d.join("bad.ies");
     std::fs::write(&bad, "IESNA:LM-63-2002\nTILT=NONE\n1 1000 1 x\n").unwrap();
-    let e = photometry::load(&bad, &LoadOptions::default()).unwrap_err();
+    let e = input::load(&bad, &LoadOptions::default()).unwrap_err();
     assert!(matches!(e, LoadError::Parse { .. }), "{e:?}");
     assert_eq!(e.pos().map(|p| p.line), Some(3), "{e:?}");
     let forced = LoadOptions {
         symmetry: Some(photometry::Symmetry::Quadrant),
         ..LoadOptions::default()
     };
-    let e = photometry::load(&fixture("render/isotropic_1000cd.ies"), &forced).unwrap_err();
+    let e = input::load(&fixture("render/isotropic_1000cd.ies"), &forced).unwrap_err();
     assert!(
         matches!(e, LoadError::SymmetryNotApplicable { .. }),
         "{e:?}"
