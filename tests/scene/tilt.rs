@@ -72,7 +72,7 @@ fn the_radiance_export_bakes_the_tilt_factor() {
         let path = dir.join(format!("{file}.toml"));
         std::fs::write(&path, scene_text(file, [60.0, 0.0, 0.0])).unwrap();
         let scene = scene::load(&path).unwrap().0;
-        let d = candela::photometry::load(&scene.luminaires[0].file, &Default::default())
+        let d = candela::input::load(&scene.luminaires[0].file, &Default::default())
             .unwrap()
             .distribution;
         let out = export_scene(&scene, &[d.into()], &ExportOptions::default()).unwrap();
