@@ -2,7 +2,15 @@
 //! engines' direct and interreflected work-plane and wall illuminance, time and cost.
 //!
 //! `cargo bench --bench radiance -- [CASE...] [--n N] [--solver auto|cg|hierarchical|progressive]
-//! [--patch M] [--refine D] [--stop RULE] [--coarse]`
+//! [--patch M] [--refine D] [--stop RULE] [--coarse] [--first-bounce]
+//! [--fresh]`
+//!
+//! `--first-bounce` compares one bounce only: candela's patches reflect their direct light
+//! once (no solve) against `rtrace -ab 1`.
+//!
+//! Radiance's answers are kept per case, grid size and quality under
+//! `target/radiance/ref/` and reused (rad s = 0) unless `--fresh`, so candela's settings
+//! can be bisected against one expensive run. Per point, both engines' values go to `target/radiance/bench_CASE/points.csv`.
 //!
 //! CASE is a name of `Case` (`FurnishedOffice`, ...); default every case. `--coarse` uses the
 //! tests' Radiance settings instead of `-ab 8 -ad 2048 -aa 0 -lw 1e-5`. Radiance's
@@ -16,13 +24,15 @@ mod common;
 use std::time::Instant;
 
 use candela::radiosity::Solver;
-use common::{COARSE, CandelaRun, Case, DIRECT, FINE, Radiance, candela_grids, export, mean};
+use common::Case;
+use common::{COARSE, CandelaRun, DIRECT, FINE, Radiance, candela_grids, export, mean};
 
 struct Args {
     cases: Vec<Case>,
     n: u32,
     run: CandelaRun,
     coarse: bool,
+    fresh: bool,
 }
 
 fn parse() -> Args {
@@ -31,6 +41,7 @@ fn parse() -> Args {
         n: 8,
         run: CandelaRun::default(),
         coarse: false,
+        fresh: false,
     };
     let mut it = std::env::args().skip(1);
     while let Some(x) = it.next() {
@@ -42,6 +53,8 @@ fn parse() -> Args {
             "--refine" => a.run.refine_depth = Some(val().parse().unwrap()),
             "--stop" => a.run.stop = Box::leak(val().into_boxed_str()),
             "--coarse" => a.coarse = true,
+            "--fresh" => a.fresh = true,
+            "--first-bounce" => a.run.first_bounce = true,
             "--solver" => {
                 a.run.solver = match val().as_str() {
                     "cg" => Solver::ConjugateGradient,
@@ -62,10 +75,6 @@ fn parse() -> Args {
     a
 }
 
-fn pct(a: f64, b: f64) -> f64 {
-    100.0 * (a - b) / b
-}
-
 fn main() {
     let args = parse();
     let rad = match Radiance::find() {
@@ -75,7 +84,11 @@ fn main() {
             return;
         }
     };
-    let quality = if args.coarse { COARSE } else { FINE };
+    let mut quality: Vec<&str> = if args.coarse { COARSE } else { FINE }.to_vec();
+    if args.run.first_bounce {
+        let ab = quality.iter().position(|o| *o == "-ab").unwrap();
+        quality[ab + 1] = "1";
+    }
     println!(
         "{:<38} {:>7} {:>9} {:>9} {:>8} {:>9} {:>9} {:>8} {:>7} {:>7} {:>7} {:>7}",
         "scene",
@@ -98,40 +111,128 @@ fn main() {
         let t = Instant::now();
         let (grids, patches) = candela_grids(&scene, &args.run);
         let cand_s = t.elapsed().as_secs_f64();
-        let t = Instant::now();
-        let (mut cd, mut ci, mut rd, mut ri, mut rel2) = (vec![], vec![], vec![], vec![], vec![]);
-        for (g, values) in scene.grids.iter().zip(&grids) {
-            let pts = g.points();
-            let d = rad.lux(&dir, DIRECT, &pts, g.normal(), 0);
-            let tot = rad.lux(&dir, quality, &pts, g.normal(), 0);
+        let key = format!(
+            "{case:?}_n{}_{}{}",
+            args.n,
+            if args.coarse { "coarse" } else { "fine" },
+            if args.run.first_bounce { "_ab1" } else { "" }
+        );
+        let (reference, rad_s) = radiance_reference(&rad, &dir, &scene, &quality, &key, args.fresh);
+        let mut all = Sums::default();
+        let mut csv =
+            String::from("grid,x_m,y_m,z_m,cand_direct_lx,cand_lx,rad_direct_lx,rad_lx\n");
+        let mut per_grid = Vec::new();
+        for ((g, values), (d, tot)) in scene.grids.iter().zip(&grids).zip(&reference) {
+            let mut sums = Sums::default();
             for (k, v) in values.iter().enumerate() {
                 if v.inside {
                     continue;
                 }
-                cd.push(v.direct_lux);
-                ci.push(v.lux - v.direct_lux);
-                rd.push(d[k]);
-                ri.push(tot[k] - d[k]);
-                rel2.push(((v.lux - tot[k]) / tot[k]).powi(2));
+                sums.add(v.direct_lux, v.lux, d[k], tot[k]);
+                all.add(v.direct_lux, v.lux, d[k], tot[k]);
+                let p = v.position;
+                csv.push_str(&format!(
+                    "{},{},{},{},{},{},{},{}\n",
+                    g.name, p.x, p.y, p.z, v.direct_lux, v.lux, d[k], tot[k]
+                ));
             }
+            per_grid.push((format!("    {}", g.name), sums));
         }
-        let rad_s = t.elapsed().as_secs_f64();
-        let tot_c = mean(&cd) + mean(&ci);
-        let tot_r = mean(&rd) + mean(&ri);
-        println!(
-            "{:<38} {:>7} {:>9.3} {:>9.3} {:>+8.3} {:>9.3} {:>9.3} {:>+8.3} {:>7.3} {:>7.1} {:>7.1} {:>+7.3}",
-            case.label(),
-            patches,
-            mean(&cd),
-            mean(&rd),
-            pct(mean(&cd), mean(&rd)),
-            mean(&ci),
-            mean(&ri),
-            pct(mean(&ci), mean(&ri)),
-            100.0 * mean(&rel2).sqrt(),
-            cand_s,
-            rad_s,
-            pct(tot_c, tot_r)
-        );
+        std::fs::write(dir.join("points.csv"), csv).unwrap();
+        row(case.label(), patches, &all, cand_s, rad_s);
+        for (name, sums) in &per_grid {
+            row(name, patches, sums, f64::NAN, f64::NAN);
+        }
     }
+}
+
+/// Both engines' per-point values over some points.
+#[derive(Default)]
+struct Sums {
+    cd: Vec<f64>,
+    ci: Vec<f64>,
+    rd: Vec<f64>,
+    ri: Vec<f64>,
+    rel2: Vec<f64>,
+}
+
+impl Sums {
+    fn add(&mut self, c_direct: f64, c_total: f64, r_direct: f64, r_total: f64) {
+        self.cd.push(c_direct);
+        self.ci.push(c_total - c_direct);
+        self.rd.push(r_direct);
+        self.ri.push(r_total - r_direct);
+        self.rel2.push(((c_total - r_total) / r_total).powi(2));
+    }
+}
+
+fn row(label: &str, patches: usize, s: &Sums, cand_s: f64, rad_s: f64) {
+    let tot_c = mean(&s.cd) + mean(&s.ci);
+    let tot_r = mean(&s.rd) + mean(&s.ri);
+    println!(
+        "{:<38} {:>7} {:>9.3} {:>9.3} {:>+8.3} {:>9.3} {:>9.3} {:>+8.3} {:>7.3} {:>7.1} {:>7.1} {:>+7.3}",
+        label,
+        patches,
+        mean(&s.cd),
+        mean(&s.rd),
+        pct(mean(&s.cd), mean(&s.rd)),
+        mean(&s.ci),
+        mean(&s.ri),
+        pct(mean(&s.ci), mean(&s.ri)),
+        100.0 * mean(&s.rel2).sqrt(),
+        cand_s,
+        rad_s,
+        pct(tot_c, tot_r)
+    );
+}
+
+/// Radiance's direct and total illuminance per grid point (every point, inside solids
+/// too), and the seconds rtrace took. Kept in `target/radiance/ref/KEY.txt` and read
+/// from there unless `fresh`: candela's settings can then be bisected against one
+/// high-quality Radiance run (0 s when read back).
+fn radiance_reference(
+    rad: &Radiance,
+    dir: &std::path::Path,
+    scene: &candela::scene::Scene,
+    quality: &[&str],
+    key: &str,
+    fresh: bool,
+) -> (Vec<(Vec<f64>, Vec<f64>)>, f64) {
+    let cache = dir.parent().unwrap().join("ref");
+    std::fs::create_dir_all(&cache).unwrap();
+    let file = cache.join(format!("{key}.txt"));
+    if !fresh && let Ok(text) = std::fs::read_to_string(&file) {
+        let mut out: Vec<(Vec<f64>, Vec<f64>)> = vec![(vec![], vec![]); scene.grids.len()];
+        for line in text.lines() {
+            let f: Vec<&str> = line.split_whitespace().collect();
+            let g: usize = f[0].parse().unwrap();
+            out[g].0.push(f[2].parse().unwrap());
+            out[g].1.push(f[3].parse().unwrap());
+        }
+        let complete = out
+            .iter()
+            .zip(&scene.grids)
+            .all(|(o, g)| o.0.len() == g.points().len());
+        if complete {
+            return (out, 0.0);
+        }
+    }
+    let t = Instant::now();
+    let mut out = Vec::new();
+    let mut text = String::new();
+    for (gi, g) in scene.grids.iter().enumerate() {
+        let pts = g.points();
+        let d = rad.lux(dir, DIRECT, &pts, g.normal(), 0);
+        let tot = rad.lux(dir, quality, &pts, g.normal(), 0);
+        for k in 0..pts.len() {
+            text.push_str(&format!("{gi} {k} {:e} {:e}\n", d[k], tot[k]));
+        }
+        out.push((d, tot));
+    }
+    std::fs::write(&file, text).unwrap();
+    (out, t.elapsed().as_secs_f64())
+}
+
+fn pct(a: f64, b: f64) -> f64 {
+    100.0 * (a - b) / b
 }

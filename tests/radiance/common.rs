@@ -11,7 +11,9 @@ use candela::photometry::{Distribution, LuminaireInfo, Symmetry, dump};
 use candela::radiance::{ExportOptions, export_scene, lux_of_rgb};
 use candela::radiosity::direct::illuminance_at;
 use candela::radiosity::grid::{GridValue, illuminance_with, inside_solid};
-use candela::radiosity::{Geometry, Luminaire, SolveOptions, Solver, StopRule, direct, solve};
+use candela::radiosity::{
+    Geometry, Luminaire, Radiosity, SolveOptions, Solver, StopRule, direct, solve,
+};
 use candela::scene::Scene;
 use glam::DVec3;
 
@@ -242,13 +244,17 @@ pub enum Case {
     OfficeWashers,
     /// The same room, 16 luminaires of three kinds, no furniture.
     Office,
-    /// The same with 6 desks and 6 chairs.
+    /// The same with 6 desks and 6 chairs between the luminaire columns.
     FurnishedOffice,
+    /// The same with the 6 desks and 6 chairs centred under the luminaire columns
+    /// (x = 4.5, 7.5) and rows, as issue 15's office had them: sources and receivers share
+    /// x and y with the furniture's patch edges (a chair seat's middle edge, a desk's).
+    AlignedOffice,
 }
 
 impl Case {
     /// Every case, in the table's order.
-    pub const ALL: [Case; 7] = [
+    pub const ALL: [Case; 8] = [
         Case::EmptyRoom,
         Case::Block,
         Case::Plate,
@@ -256,6 +262,7 @@ impl Case {
         Case::OfficeWashers,
         Case::Office,
         Case::FurnishedOffice,
+        Case::AlignedOffice,
     ];
 
     /// The table's row label.
@@ -268,13 +275,14 @@ impl Case {
             Case::OfficeWashers => "12x9x2.8 m room, 3 wall washers",
             Case::Office => "  16 luminaires, no furniture",
             Case::FurnishedOffice => "  16 luminaires, 6 desks, 6 chairs",
+            Case::AlignedOffice => "  the same, under the luminaires",
         }
     }
 
     fn office(self) -> bool {
         matches!(
             self,
-            Case::OfficeWashers | Case::Office | Case::FurnishedOffice
+            Case::OfficeWashers | Case::Office | Case::FurnishedOffice | Case::AlignedOffice
         )
     }
 
@@ -349,21 +357,31 @@ impl Case {
                 s.push_str(&lum(&asym, [11.5, 4.5, 2.7], 90.0));
             }
         }
-        if self == Case::FurnishedOffice {
-            for (x, y) in [
+        let desks: &[(f64, f64)] = match self {
+            Case::FurnishedOffice => &[
                 (3.0, 2.5),
                 (6.0, 2.5),
                 (9.0, 2.5),
                 (3.0, 5.5),
                 (6.0, 5.5),
                 (9.0, 5.5),
-            ] {
-                s.push_str(&format!(
-                    "[[object]]\nbuiltin = \"table\"\nposition = [{x}, {y}, 0.0]\nreflectance = 0.5\n\n\
-                     [[object]]\nbuiltin = \"chair\"\nposition = [{x}, {}, 0.0]\nrotation_deg = [0, 0, 180]\nreflectance = 0.5\n\n",
-                    y - 0.75
-                ));
-            }
+            ],
+            Case::AlignedOffice => &[
+                (4.5, 1.5),
+                (7.5, 1.5),
+                (4.5, 4.0),
+                (7.5, 4.0),
+                (4.5, 6.5),
+                (7.5, 6.5),
+            ],
+            _ => &[],
+        };
+        for (x, y) in desks {
+            s.push_str(&format!(
+                "[[object]]\nbuiltin = \"table\"\nposition = [{x}, {y}, 0.0]\nreflectance = 0.5\n\n\
+                 [[object]]\nbuiltin = \"chair\"\nposition = [{x}, {}, 0.0]\nrotation_deg = [0, 0, 180]\nreflectance = 0.5\n\n",
+                y - 0.75
+            ));
         }
         s
     }
@@ -406,6 +424,9 @@ pub struct CandelaRun {
     pub refine_depth: Option<u32>,
     /// Only the direct light (no solve): `lux` is the direct part too.
     pub direct_only: bool,
+    /// Only the first bounce: the patches' exitance is their direct exitance, with no
+    /// solve (to set beside `rtrace -ab 1`).
+    pub first_bounce: bool,
 }
 
 impl Default for CandelaRun {
@@ -416,6 +437,7 @@ impl Default for CandelaRun {
             patch_size_m: None,
             refine_depth: None,
             direct_only: false,
+            first_bounce: false,
         }
     }
 }
@@ -467,7 +489,11 @@ pub fn candela_grids(scene: &Scene, run: &CandelaRun) -> (Vec<Vec<GridValue>>, u
         stop: StopRule::parse(run.stop).unwrap(),
         ..Default::default()
     };
-    let rad = solve(&geom, &rho, &d, &opts, None).unwrap();
+    let rad = if run.first_bounce {
+        first_bounce(&d, &rho)
+    } else {
+        solve(&geom, &rho, &d, &opts, None).unwrap()
+    };
     let grids = scene
         .grids
         .iter()
@@ -484,6 +510,27 @@ pub fn candela_grids(scene: &Scene, run: &CandelaRun) -> (Vec<Vec<GridValue>>, u
         })
         .collect();
     (grids, geom.len())
+}
+
+/// The patches' radiosity after one bounce: reflectance times direct illuminance.
+fn first_bounce(d: &candela::radiosity::Direct, rho: &[[f64; 3]]) -> Radiosity {
+    let m: Vec<[f64; 3]> = d
+        .lux
+        .iter()
+        .zip(rho)
+        .map(|(e, r)| r.map(|c| c * e))
+        .collect();
+    Radiosity {
+        exitance: m.clone(),
+        direct_exitance: m,
+        direct_lux: d.lux.clone(),
+        ambient: [0.0; 3],
+        log: Vec::new(),
+        balance: Default::default(),
+        work: Default::default(),
+        solver: "none",
+        stop_reason: candela::radiosity::stop::StopReason::Exact,
+    }
 }
 
 /// Export `scene` (point sources) into `dir` and build its octree.
