@@ -2,11 +2,16 @@
 //! engines' direct and interreflected work-plane and wall illuminance, time and cost.
 //!
 //! `cargo bench --bench radiance -- [CASE...] [--n N] [--solver auto|cg|hierarchical|progressive]
-//! [--patch M] [--refine D] [--stop RULE] [--coarse] [--first-bounce]
-//! [--fresh]`
+//! [--patch M] [--refine D] [--stop RULE] [--coarse] [--bounces N]
+//! [--fresh] [--seed K]`
 //!
-//! `--first-bounce` compares one bounce only: candela's patches reflect their direct light
-//! once (no solve) against `rtrace -ab 1`.
+//! `--ad N` replaces the quality's `-ad`. `--seed K` moves rtrace's random sequence by K warm-up rays (rtrace has no seed
+//! option), for a second estimate of its noise.
+//!
+//! `--bounces N` compares light reflected at most N times: candela's patches after N - 1
+//! Jacobi steps from their direct exitance against `rtrace -ab N` (`--bounces 8` is
+//! Radiance's own truncation at the high-quality `-ab 8`; candela's converged answer
+//! exceeds it by about ρ^8 of the interreflected part).
 //!
 //! Radiance's answers are kept per case, grid size and quality under
 //! `target/radiance/ref/` and reused (rad s = 0) unless `--fresh`, so candela's settings
@@ -33,6 +38,8 @@ struct Args {
     run: CandelaRun,
     coarse: bool,
     fresh: bool,
+    seed: usize,
+    ad: Option<String>,
 }
 
 fn parse() -> Args {
@@ -42,6 +49,8 @@ fn parse() -> Args {
         run: CandelaRun::default(),
         coarse: false,
         fresh: false,
+        seed: 0,
+        ad: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(x) = it.next() {
@@ -54,7 +63,9 @@ fn parse() -> Args {
             "--stop" => a.run.stop = Box::leak(val().into_boxed_str()),
             "--coarse" => a.coarse = true,
             "--fresh" => a.fresh = true,
-            "--first-bounce" => a.run.first_bounce = true,
+            "--seed" => a.seed = val().parse().unwrap(),
+            "--ad" => a.ad = Some(val()),
+            "--bounces" => a.run.bounces = Some(val().parse().unwrap()),
             "--solver" => {
                 a.run.solver = match val().as_str() {
                     "cg" => Solver::ConjugateGradient,
@@ -85,9 +96,14 @@ fn main() {
         }
     };
     let mut quality: Vec<&str> = if args.coarse { COARSE } else { FINE }.to_vec();
-    if args.run.first_bounce {
+    let ab_n = args.run.bounces.map(|n| n.to_string());
+    if let Some(n) = &ab_n {
         let ab = quality.iter().position(|o| *o == "-ab").unwrap();
-        quality[ab + 1] = "1";
+        quality[ab + 1] = n;
+    }
+    if let Some(ad) = &args.ad {
+        let k = quality.iter().position(|o| *o == "-ad").unwrap();
+        quality[k + 1] = ad;
     }
     println!(
         "{:<38} {:>7} {:>9} {:>9} {:>8} {:>9} {:>9} {:>8} {:>7} {:>7} {:>7} {:>7}",
@@ -112,12 +128,21 @@ fn main() {
         let (grids, patches) = candela_grids(&scene, &args.run);
         let cand_s = t.elapsed().as_secs_f64();
         let key = format!(
-            "{case:?}_n{}_{}{}",
+            "{case:?}_n{}_{}{}{}{}",
             args.n,
             if args.coarse { "coarse" } else { "fine" },
-            if args.run.first_bounce { "_ab1" } else { "" }
+            ab_n.as_ref().map(|n| format!("_ab{n}")).unwrap_or_default(),
+            if args.seed > 0 {
+                format!("_seed{}", args.seed)
+            } else {
+                String::new()
+            },
+            args.ad
+                .as_ref()
+                .map(|a| format!("_ad{a}"))
+                .unwrap_or_default()
         );
-        let (reference, rad_s) = radiance_reference(&rad, &dir, &scene, &quality, &key, args.fresh);
+        let (reference, rad_s) = radiance_reference(&rad, &dir, &scene, &quality, &key, &args);
         let mut all = Sums::default();
         let mut csv =
             String::from("grid,x_m,y_m,z_m,cand_direct_lx,cand_lx,rad_direct_lx,rad_lx\n");
@@ -196,12 +221,14 @@ fn radiance_reference(
     scene: &candela::scene::Scene,
     quality: &[&str],
     key: &str,
-    fresh: bool,
+    args: &Args,
 ) -> (Vec<(Vec<f64>, Vec<f64>)>, f64) {
     let cache = dir.parent().unwrap().join("ref");
     std::fs::create_dir_all(&cache).unwrap();
     let file = cache.join(format!("{key}.txt"));
-    if !fresh && let Ok(text) = std::fs::read_to_string(&file) {
+    if !args.fresh
+        && let Ok(text) = std::fs::read_to_string(&file)
+    {
         let mut out: Vec<(Vec<f64>, Vec<f64>)> = vec![(vec![], vec![]); scene.grids.len()];
         for line in text.lines() {
             let f: Vec<&str> = line.split_whitespace().collect();
@@ -223,7 +250,7 @@ fn radiance_reference(
     for (gi, g) in scene.grids.iter().enumerate() {
         let pts = g.points();
         let d = rad.lux(dir, DIRECT, &pts, g.normal(), 0);
-        let tot = rad.lux(dir, quality, &pts, g.normal(), 0);
+        let tot = rad.lux(dir, quality, &pts, g.normal(), args.seed);
         for k in 0..pts.len() {
             text.push_str(&format!("{gi} {k} {:e} {:e}\n", d[k], tot[k]));
         }

@@ -424,9 +424,11 @@ pub struct CandelaRun {
     pub refine_depth: Option<u32>,
     /// Only the direct light (no solve): `lux` is the direct part too.
     pub direct_only: bool,
-    /// Only the first bounce: the patches' exitance is their direct exitance, with no
-    /// solve (to set beside `rtrace -ab 1`).
-    pub first_bounce: bool,
+    /// Light reflected at most this many times (`rtrace -ab N`'s truncation) instead of
+    /// the converged solve: the patches' exitance after `N - 1` Jacobi steps from their
+    /// direct exitance, on the solver's own couplings (the hierarchy's or the dense
+    /// matrix's).
+    pub bounces: Option<u32>,
 }
 
 impl Default for CandelaRun {
@@ -437,7 +439,7 @@ impl Default for CandelaRun {
             patch_size_m: None,
             refine_depth: None,
             direct_only: false,
-            first_bounce: false,
+            bounces: None,
         }
     }
 }
@@ -489,8 +491,8 @@ pub fn candela_grids(scene: &Scene, run: &CandelaRun) -> (Vec<Vec<GridValue>>, u
         stop: StopRule::parse(run.stop).unwrap(),
         ..Default::default()
     };
-    let rad = if run.first_bounce {
-        first_bounce(&d, &rho)
+    let rad = if let Some(n) = run.bounces {
+        truncated(&geom, &d, &rho, n, run.solver, opts.hierarchy_tolerance)
     } else {
         solve(&geom, &rho, &d, &opts, None).unwrap()
     };
@@ -512,17 +514,53 @@ pub fn candela_grids(scene: &Scene, run: &CandelaRun) -> (Vec<Vec<GridValue>>, u
     (grids, geom.len())
 }
 
-/// The patches' radiosity after one bounce: reflectance times direct illuminance.
-fn first_bounce(d: &candela::radiosity::Direct, rho: &[[f64; 3]]) -> Radiosity {
-    let m: Vec<[f64; 3]> = d
+/// The patches' radiosity with light reflected at most `bounces` times: `B_1 = ρ E`, then
+/// `B_k+1 = ρ (E + G B_k / A)` on the couplings `solver` would use.
+fn truncated(
+    geom: &Geometry,
+    d: &candela::radiosity::Direct,
+    rho: &[[f64; 3]],
+    bounces: u32,
+    solver: Solver,
+    tolerance: f64,
+) -> Radiosity {
+    use candela::radiosity::transport::Coupling;
+    let first: Vec<[f64; 3]> = d
         .lux
         .iter()
         .zip(rho)
         .map(|(e, r)| r.map(|c| c * e))
         .collect();
+    let mut b = first.clone();
+    if bounces > 1 {
+        let hierarchical = match solver {
+            Solver::Hierarchical => true,
+            Solver::Auto => geom.len() > candela::radiosity::solve::DENSE_MAX_PATCHES,
+            _ => false,
+        };
+        let op: Box<dyn Coupling> = if hierarchical {
+            let h = candela::radiosity::hierarchy::Hierarchy::new(geom, rho, &d.lux, tolerance);
+            Box::new(h.0)
+        } else {
+            let (m, _) = candela::radiosity::transport::matrix(geom);
+            Box::new(candela::radiosity::transport::DenseCoupling {
+                g_m2: m,
+                n: geom.len(),
+            })
+        };
+        for _ in 1..bounces {
+            let y = op.gather(&b);
+            b = (0..b.len())
+                .map(|i| {
+                    let h = y[i].map(|v| v / geom.areas_m2[i]);
+                    std::array::from_fn(|c| rho[i][c] * (d.lux[i] + h[c]))
+                })
+                .collect();
+        }
+    }
     Radiosity {
-        exitance: m.clone(),
-        direct_exitance: m,
+        exitance: b,
+        direct_exitance: first,
         direct_lux: d.lux.clone(),
         ambient: [0.0; 3],
         log: Vec::new(),

@@ -5,6 +5,7 @@ pub mod common;
 mod edge;
 mod luminaire;
 mod scenes;
+mod shadows;
 
 use common::Radiance;
 

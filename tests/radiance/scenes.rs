@@ -13,10 +13,11 @@ use super::common::work_dir;
 use super::common::{COARSE, CandelaRun, Case, DIRECT, Radiance, candela_grids, export, mean};
 use super::radiance_or_skip;
 
-/// Per-point direct comparison of one case on a `n x n` grid; returns the worst relative
-/// difference and where.
-fn direct_case(rad: &Radiance, case: Case, n: u32) -> Vec<String> {
-    let dir = work_dir(&format!("direct_{case:?}"));
+/// Per-point direct comparison of one case on a `n x n` grid, in a folder named after
+/// `test` and the case (tests run in parallel: two sharing a folder wipe each other's
+/// files); returns the points that differ and how.
+fn direct_case(rad: &Radiance, test: &str, case: Case, n: u32) -> Vec<String> {
+    let dir = work_dir(&format!("{test}_{case:?}"));
     let scene = case.scene(&dir, n);
     export(rad, &scene, &dir);
     let run = CandelaRun {
@@ -53,7 +54,7 @@ fn check_direct(test: &str, cases: &[Case], n: u32) {
     };
     let failures: Vec<String> = cases
         .iter()
-        .flat_map(|&c| direct_case(&rad, c, n))
+        .flat_map(|&c| direct_case(&rad, test, c, n))
         .collect();
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
@@ -115,7 +116,7 @@ fn check_interreflection(test: &str, case: Case, n: u32) {
         return;
     };
     if case == Case::FurnishedOffice {
-        let failures = direct_case(&rad, case, n);
+        let failures = direct_case(&rad, test, case, n);
         assert!(failures.is_empty(), "{}", failures.join("\n"));
     }
     let (ours, theirs, bound) = interreflection(&rad, case, n, &CandelaRun::default());
