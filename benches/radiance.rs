@@ -2,11 +2,12 @@
 //! engines' direct and interreflected work-plane and wall illuminance, time and cost.
 //!
 //! `cargo bench --bench radiance -- [CASE...] [--n N] [--solver auto|cg|hierarchical|progressive]
-//! [--patch M] [--refine D] [--stop RULE] [--coarse] [--bounces N]
-//! [--fresh] [--seed K]`
+//! [--patch M] [--refine D] [--stop RULE] [--coarse] [--bounces N] [--ad N] [--seed K]
+//! [--fresh]`
 //!
-//! `--ad N` replaces the quality's `-ad`. `--seed K` moves rtrace's random sequence by K warm-up rays (rtrace has no seed
-//! option), for a second estimate of its noise.
+//! `--ad N` replaces the quality's `-ad`. `--seed K` moves rtrace's random sequence by K
+//! warm-up rays (rtrace has no seed option; its reruns are not bit-identical either), for
+//! another estimate of its noise.
 //!
 //! `--bounces N` compares light reflected at most N times: candela's patches after N - 1
 //! Jacobi steps from their direct exitance against `rtrace -ab N` (`--bounces 8` is
@@ -15,13 +16,15 @@
 //!
 //! Radiance's answers are kept per case, grid size and quality under
 //! `target/radiance/ref/` and reused (rad s = 0) unless `--fresh`, so candela's settings
-//! can be bisected against one expensive run. Per point, both engines' values go to `target/radiance/bench_CASE/points.csv`.
+//! can be bisected against one expensive run. Per point, both engines' values go to
+//! `target/radiance/bench_CASE/points.csv`.
 //!
 //! CASE is a name of `Case` (`FurnishedOffice`, ...); default every case. `--coarse` uses the
 //! tests' Radiance settings instead of `-ab 8 -ad 2048 -aa 0 -lw 1e-5`. Radiance's
 //! interreflected part is its total minus its `-ab 0` run. Targets (issue 15): every row
 //! within 0.5 % on the interreflected part; on the furnished office the total within
-//! 0.5 % in the mean and 1 % RMS per point.
+//! 0.5 % in the mean and 1 % RMS per point. Measured figures: README, "Checked against
+//! Radiance".
 
 #[path = "../tests/radiance/common.rs"]
 mod common;
@@ -211,6 +214,9 @@ fn row(label: &str, patches: usize, s: &Sums, cand_s: f64, rad_s: f64) {
     );
 }
 
+/// One grid's direct and total illuminance per point, lx.
+type GridAnswer = (Vec<f64>, Vec<f64>);
+
 /// Radiance's direct and total illuminance per grid point (every point, inside solids
 /// too), and the seconds rtrace took. Kept in `target/radiance/ref/KEY.txt` and read
 /// from there unless `fresh`: candela's settings can then be bisected against one
@@ -222,14 +228,14 @@ fn radiance_reference(
     quality: &[&str],
     key: &str,
     args: &Args,
-) -> (Vec<(Vec<f64>, Vec<f64>)>, f64) {
+) -> (Vec<GridAnswer>, f64) {
     let cache = dir.parent().unwrap().join("ref");
     std::fs::create_dir_all(&cache).unwrap();
     let file = cache.join(format!("{key}.txt"));
     if !args.fresh
         && let Ok(text) = std::fs::read_to_string(&file)
     {
-        let mut out: Vec<(Vec<f64>, Vec<f64>)> = vec![(vec![], vec![]); scene.grids.len()];
+        let mut out: Vec<GridAnswer> = vec![(vec![], vec![]); scene.grids.len()];
         for line in text.lines() {
             let f: Vec<&str> = line.split_whitespace().collect();
             let g: usize = f[0].parse().unwrap();
