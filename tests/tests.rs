@@ -17,6 +17,7 @@ mod formats_ldt;
 mod hdr;
 mod hierarchy;
 mod mesh;
+mod one_helper;
 mod photometry;
 mod plot;
 mod radiance;

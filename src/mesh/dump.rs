@@ -14,11 +14,7 @@ use serde::Deserialize;
 
 use super::build::MeshError;
 use super::{Mesh, Patch};
-
-/// A number for OBJ: shortest round-trip form, `-0` written as `0`.
-fn num(x: f64) -> String {
-    if x == 0.0 { "0".into() } else { format!("{x}") }
-}
+use crate::util::shortest as num;
 
 /// The mesh as Wavefront OBJ, patches as groups `patch_N` (N = index in [`Mesh::patches`]).
 pub fn to_obj(mesh: &Mesh) -> String {

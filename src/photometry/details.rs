@@ -8,6 +8,10 @@
 
 use serde::{Deserialize, Serialize};
 
+/// One LDT lamp set (lines 26a-26f): the reader's type itself, so reading and writing an
+/// LDT carry the sets over without a field-by-field copy.
+pub use candela_formats::ldt::LampSet;
+
 /// The photometric system of the source file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
@@ -89,23 +93,6 @@ pub struct IesDetails {
     pub raw_dimensions: [f64; 3],
 }
 
-/// One LDT lamp set (lines 26a-26f).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct LampSetInfo {
-    /// Number of lamps; negative means absolute photometry.
-    pub count: i32,
-    /// Type of lamps.
-    pub lamp_type: String,
-    /// Total flux of the set, lm (the luminaire flux for absolute photometry).
-    pub flux_lm: f64,
-    /// Colour appearance / CCT.
-    pub color: String,
-    /// Colour rendering group / CRI.
-    pub cri: String,
-    /// Wattage including ballast, W.
-    pub watts: f64,
-}
-
 /// EULUMDAT header values that do not change the intensities once applied.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LdtDetails {
@@ -140,7 +127,7 @@ pub struct LdtDetails {
     /// Line 25: tilt during measurement, degrees.
     pub tilt_deg: f64,
     /// The lamp sets; set 1 scales the intensities.
-    pub lamp_sets: Vec<LampSetInfo>,
+    pub lamp_sets: Vec<LampSet>,
     /// Direct ratios for room indices 0.60 ... 5.00.
     pub direct_ratios: [f64; 10],
 }

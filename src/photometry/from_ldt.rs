@@ -13,7 +13,7 @@
 use candela_formats::Warning;
 use candela_formats::ldt::LdtFile;
 
-use super::details::{LampSetInfo, LdtDetails, SourceDetails};
+use super::details::{LdtDetails, SourceDetails};
 use super::shape::ldt_shape;
 use super::{Distribution, LuminaireInfo, PhotometryError, SourceFormat, Symmetry};
 
@@ -145,18 +145,7 @@ pub fn from_ldt(f: &LdtFile) -> Result<(Distribution, Vec<Warning>), PhotometryE
         .iter()
         .flat_map(|p| p.1.iter().map(|v| v * factor))
         .collect();
-    let set_info: Vec<LampSetInfo> = f
-        .lamp_sets
-        .iter()
-        .map(|s| LampSetInfo {
-            count: s.count,
-            lamp_type: s.lamp_type.clone(),
-            flux_lm: s.flux_lm,
-            color: s.color.clone(),
-            cri: s.cri.clone(),
-            watts: s.watts,
-        })
-        .collect();
+    let set_info = f.lamp_sets.clone();
     if f.lamp_sets.len() > 1 {
         warnings.push(Warning::file(
             "lamp-sets",

@@ -165,18 +165,7 @@ pub fn to_ldt(d: &Distribution) -> (LdtFile, Vec<Warning>) {
         ));
     }
     let lamp_sets = match &det.ldt {
-        Some(l) if !l.lamp_sets.is_empty() => l
-            .lamp_sets
-            .iter()
-            .map(|s| LampSet {
-                count: s.count,
-                lamp_type: s.lamp_type.clone(),
-                flux_lm: s.flux_lm,
-                color: s.color.clone(),
-                cri: s.cri.clone(),
-                watts: s.watts,
-            })
-            .collect(),
+        Some(l) if !l.lamp_sets.is_empty() => l.lamp_sets.clone(),
         _ => {
             let n = (info.lamp_count.round() as i32).max(1);
             vec![LampSet {

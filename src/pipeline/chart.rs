@@ -5,6 +5,7 @@
 
 use std::fmt::Write;
 
+use crate::plot::escape;
 use crate::render::gate::Gate;
 use crate::util::fixed;
 
@@ -271,17 +272,9 @@ pub fn convergence_svg(gate: &Gate) -> String {
             COLOURS[k % COLOURS.len()],
             x + 16.0,
             H - 12.0,
-            xml_escape(name)
+            escape(name)
         );
     }
     s.push_str("</svg>\n");
     s
-}
-
-/// Escape text for XML and HTML.
-pub fn xml_escape(t: &str) -> String {
-    t.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
 }

@@ -31,11 +31,12 @@ use super::stages::Outputs;
 use crate::mesh::Mesh;
 use crate::photometry::Distribution;
 use crate::radiosity::Radiosity;
-use crate::radiosity::dump::{self as rd, num};
+use crate::radiosity::dump as rd;
 use crate::render::falsecolor::{self, Quantity};
 use crate::render::gate::Gate;
 use crate::render::histogram::{Histogram, RegionMask};
 use crate::render::{Frame, Visibility, output, tonemap};
+use crate::util::shortest as num;
 
 /// The files of a dump, collected in memory and committed with the run's other outputs.
 #[derive(Debug, Default)]

@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use serde::Serialize;
 
-use super::chart::xml_escape;
+use crate::plot::escape as xml_escape;
 use crate::render::gate::Gate;
 use crate::render::histogram::Histogram;
 use crate::util::{fixed, json_f64};

@@ -26,6 +26,7 @@ use std::f64::consts::PI;
 use std::fmt::Write as _;
 
 use crate::photometry::{Distribution, LuminousShape};
+use crate::util::shortest as num;
 
 /// Radiance's luminous efficacy of "white" light, lm/W (`WHTEFFICACY`).
 pub const WHITE_EFFICACY: f64 = 179.0;
@@ -197,12 +198,6 @@ fn hemispheres(gammas: &[f64], planes: &[(f64, Vec<f64>)]) -> (bool, bool) {
         })
     };
     (lit(&|g| g < 90.0), lit(&|g| g > 90.0))
-}
-
-/// A number as Radiance reads it: shortest round-trip decimal, no `-0`.
-fn num(x: f64) -> String {
-    let x = if x == 0.0 { 0.0 } else { x };
-    format!("{x}")
 }
 
 /// One axis of a `.dat` header: `first last count` when evenly spaced, else `0 0 count`

@@ -19,6 +19,7 @@ use super::luminaire::{LuminaireOptions, identifier, to_rad};
 use crate::mesh::{self, Mesh};
 use crate::photometry::Distribution;
 use crate::scene::Scene;
+use crate::util::shortest as num;
 
 /// How to export.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -195,9 +196,4 @@ pub fn points_text(points: &[DVec3], normal: DVec3) -> String {
         );
     }
     s
-}
-
-fn num(x: f64) -> String {
-    let x = if x == 0.0 { 0.0 } else { x };
-    format!("{x}")
 }

@@ -23,6 +23,7 @@ use std::path::{Path, PathBuf};
 
 use super::result::LogEntry;
 use crate::mesh::Mesh;
+use crate::util::shortest as num;
 
 /// The header lines of one CSV artifact.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -100,11 +101,6 @@ pub struct DumpError {
     pub column: usize,
     /// What is wrong.
     pub message: String,
-}
-
-/// A dump number: shortest round-trip form, `-0` as `0`, NaN as `NaN`, `inf`, `-inf`.
-pub fn num(x: f64) -> String {
-    if x == 0.0 { "0".into() } else { format!("{x}") }
 }
 
 fn object(mesh: &Mesh, i: usize) -> &str {

@@ -53,14 +53,15 @@ impl<'a> Renderer<'a> {
         })
     }
 
-    /// Shade with per-patch exitance (lm/m^2 per channel); illuminance is derived as
-    /// exitance / reflectance when `illuminance_lux` is `None`.
+    /// Shade with per-patch exitance (lm/m^2 per channel); illuminance is derived from it by
+    /// [`crate::radiosity::result::illuminance_lux`] (0 on black patches) when
+    /// `illuminance_lux` is `None`.
     pub fn shade(&self, exitance: &[[f64; 3]], illuminance_lux: Option<&[f64]>) -> Frame {
         let derived;
         let ill = match illuminance_lux {
             Some(e) => e,
             None => {
-                derived = shade::illuminance_from_exitance(self.mesh, exitance);
+                derived = crate::radiosity::result::illuminance_lux(self.mesh, exitance, None);
                 &derived
             }
         };

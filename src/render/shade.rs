@@ -11,14 +11,7 @@ use std::f64::consts::PI;
 
 use super::raster::{NO_PATCH, Visibility};
 use crate::mesh::Mesh;
-
-/// Rec. 709 / sRGB luminance weights: the photometric luminance of linear (r, g, b).
-pub const LUMA: [f64; 3] = [0.2126, 0.7152, 0.0722];
-
-/// Photometric value of an (r, g, b) triple.
-pub fn luma(c: [f64; 3]) -> f64 {
-    LUMA[0] * c[0] + LUMA[1] * c[1] + LUMA[2] * c[2]
-}
+use crate::radiosity::result::luminous;
 
 /// Two patches share a smoothed vertex when their normals are within this (cos 30 deg).
 const SMOOTH_COS: f64 = 0.866;
@@ -103,22 +96,8 @@ pub struct Frame {
 impl Frame {
     /// Photometric luminance (Rec. 709 weighted) of pixel `i`, cd/m^2.
     pub fn luminance(&self, i: usize) -> f64 {
-        luma(self.luminance_cd_m2[i])
+        luminous(&self.luminance_cd_m2[i])
     }
-}
-
-/// Per-patch illuminance from exitance: E = M / rho (photometric), 0 where rho = 0 (a black
-/// patch reflects nothing, so its exitance says nothing about what falls on it; pass the
-/// solver's own illuminance to [`shade`] when it has one).
-pub fn illuminance_from_exitance(mesh: &Mesh, exitance: &[[f64; 3]]) -> Vec<f64> {
-    mesh.patches
-        .iter()
-        .zip(exitance)
-        .map(|(p, m)| {
-            let rho = luma(p.reflectance);
-            if rho > 0.0 { luma(*m) / rho } else { 0.0 }
-        })
-        .collect()
 }
 
 /// Shade a visibility buffer: exitance per patch (lm/m^2 per channel) and illuminance per

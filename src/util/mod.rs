@@ -14,6 +14,6 @@ mod output;
 #[cfg(feature = "cli")]
 pub use atomic::{AtomicOutputs, write_atomic};
 pub use diag::gnu_line;
-pub use num::{fixed, json_f64};
+pub use num::{fixed, json_f64, shortest};
 #[cfg(feature = "cli")]
 pub use output::check_extension;

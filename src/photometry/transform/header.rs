@@ -149,7 +149,7 @@ fn number(op: &str, text: &str) -> Result<f64, TransformError> {
     }
 }
 
-fn lamp_set(det: &mut SourceDetails, f: impl FnOnce(&mut crate::photometry::details::LampSetInfo)) {
+fn lamp_set(det: &mut SourceDetails, f: impl FnOnce(&mut crate::photometry::details::LampSet)) {
     if let Some(s) = det.ldt.as_mut().and_then(|l| l.lamp_sets.first_mut()) {
         f(s);
     }
