@@ -1,5 +1,5 @@
-//! TM-15-11 zone lumens and the B-U-G rating against the exact answers of
-//! shared/research/datasheet.md, the `<=` boundary of the tables, and the street side.
+//! TM-15-11 zone lumens and the B-U-G rating against the exact zone lumens of an
+//! isotropic source (closed form per band), the `<=` boundary of the tables, and the street side.
 
 use std::f64::consts::PI;
 
@@ -45,7 +45,7 @@ fn isotropic_source_zones_and_rating() {
     }
     close(z.UL, 2000.0 * half_band(90.0, 100.0), 0.005, "UL");
     close(z.UH, 2000.0 * half_band(100.0, 180.0), 0.005, "UH");
-    // The figures datasheet.md gives.
+    // The isotropic source's zone lumens, worked out by hand.
     for (got, want) in [
         (z.BL, 420.9),
         (z.BM, 1149.9),

@@ -28,7 +28,7 @@ fn every_corpus_file_parses_with_sensible_warnings() {
         let parsed = ldt::parse(&bytes).unwrap_or_else(|e| panic!("{}: {e}", name(path)));
         let f = &parsed.value;
         let codes: Vec<&str> = parsed.warnings.iter().map(|w| w.code.as_str()).collect();
-        // The counts hold exactly in every corpus file (formats.md 2.3).
+        // The counts Mc and Ng and the planes Isym stores hold exactly in every corpus file.
         assert_eq!(f.c_angles_deg.len(), f.mc);
         assert_eq!(f.gamma_angles_deg.len(), f.ng);
         assert_eq!(f.intensities.len(), LdtFile::stored_planes(f.isym, f.mc));

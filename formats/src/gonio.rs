@@ -1,6 +1,6 @@
 //! Raw goniophotometer logs (CSV): what a type C goniophotometer's lux meter read.
 //!
-//! No standard format exists for these logs (formats.md section 5 found no open tool that
+//! No standard format exists for these logs (no open tool we know of
 //! imports them), so candela defines one, documented with an example in formats/README.md:
 //!
 //! ```text

@@ -10,7 +10,7 @@
 //!   sin g, with h_x = h_C0 where cos C >= 0 (else h_C180) and h_y = h_C90 where
 //!   sin C >= 0 (else h_C270). La (line 16) runs along C90, Ba (line 17) along C0, so the
 //!   face seen from C0 is La wide. A circle (Ba = 0, La the diameter):
-//!   A_p = pi D^2/4 |cos g| + D h_C0 sin g. This is what Relux prints (research/datasheet.md).
+//!   A_p = pi D^2/4 |cos g| + D h_C0 sin g. This is what Relux prints.
 //! - IES (LM-63 shapes, as Radiance's source.cal projects them): box
 //!   |Dx| w h + |Dy| l h + |Dz| l w; vertical cylinder d h sin g + pi/4 d^2 |cos g| (for an
 //!   elliptic one the side is taken as the mean of the two axes); flat shapes their area

@@ -25,10 +25,8 @@
 //!   luminaires (types V and VS) the same table with BH held to the FH limits.
 //!
 //! The glare values are those reproduced, citing TM-15-11 Tables, by California
-//! Title 24 (2016) Table 130.2-B and by the Python module the project research followed
-//! (`shared/research/datasheet.md`). That note flags the G3/G4 FVH/BVH pair, 500/750 against
-//! 350/500, as unverified against the IES text, and no primary copy was found in the
-//! corpora; candela uses 500/750, the value those secondary sources agree on. The isotropic
+//! Title 24 (2016) Table 130.2-B and by a Python BUG module; the G3/G4 FVH/BVH pair, 500/750
+//! against 350/500, is unverified against the IES text (no primary copy was at hand); candela uses 500/750, the value those secondary sources agree on. The isotropic
 //! source tells the two apart (FVH 545.5 lm: G4 here, G5 under 350/500).
 //!
 //! U0 means no uplight. The integral of a distribution whose upper-hemisphere samples are

@@ -5,7 +5,7 @@
 //! reaches the work plane, directly and after interreflection, in a room of cavity ratio
 //! RCR = 5 h_rc (L + W) / (L W) with effective ceiling cavity reflectance rho_cc, walls
 //! rho_w and floor cavity rho_fc (0.20 for the standard table). The formulas are the IES
-//! Lighting Handbook's, as research/datasheet.md writes them out:
+//! Lighting Handbook's (zonal-cavity method), written out:
 //!
 //! - direct ratio D_G = sum_{N=1..9} K_N Phi_N / Phi_down over the 10 degree zones below
 //!   the horizontal, with zonal multipliers K_N = exp(-A_N RCR^B_N);

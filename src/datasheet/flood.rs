@@ -8,8 +8,8 @@
 //!
 //! NEMA types by spread: 1 from 10 to under 18 deg, 2 to 29, 3 to 46, 4 to 70, 5 to 100,
 //! 6 to 130, 7 from 130 up; below 10 deg there is no NEMA type. These limits are the ones
-//! the IES Lighting Handbook tabulates for NEMA FL-11; datasheet.md does not list them and
-//! no primary copy was in the corpora, so they are from that table as remembered.
+//! the IES Lighting Handbook tabulates for NEMA FL-11; no primary copy of that table was at
+//! hand, so they are from it as remembered.
 
 use serde::Serialize;
 

@@ -16,9 +16,9 @@
 //!   of that longitudinal range (both directions along the road): type I up to 1.0 MH,
 //!   II below 1.75, III up to 2.75, IV beyond. Type V when the distribution is circular
 //!   (every C within 10 % of I_max of the C-average at every gamma below 90), VS when it
-//!   is not but is square (I(C) and I(C + 90) within 10 % of I_max everywhere). These are
-//!   datasheet.md's boundaries, which it marks as from memory (no RP-8 copy in the
-//!   corpora); the ones used are stated here and by `info --json`.
+//!   is not but is square (I(C) and I(C + 90) within 10 % of I_max everywhere). These are the
+//!   boundaries as remembered from IES RP-8 (no copy was at hand); the ones used are
+//!   stated here and by `info --json`.
 //! - Cutoff, in cd per 1000 lamp lumens (luminaire lumens for absolute photometry), at
 //!   or above 90 degrees / at or above 80 degrees: full cutoff 0 / 100, cutoff 25 / 100,
 //!   semi-cutoff 50 / 200, else non-cutoff. Acuity's product selection guide (pages

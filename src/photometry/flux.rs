@@ -10,7 +10,7 @@
 //!
 //! so each gamma segment contributes w0 f0 + w1 f1 with closed-form weights. The result is
 //! the exact flux of the interpolant (not the zonal band sum, which is biased on coarse
-//! grids; formats.md 5). Outside the measured gamma range the intensity is 0.
+//! grids). Outside the measured gamma range the intensity is 0.
 
 use super::Distribution;
 

@@ -1,11 +1,11 @@
 //! IES LM-63 record -> [`Distribution`].
 //!
 //! Intensity in cd = value x multiplier x ballast factor, and x the ballast-lamp
-//! photometric factor only for LM-63-1986/1991 (formats.md 1.6). For 1995/2002 that field
+//! photometric factor only for LM-63-1986/1991. For 1995/2002 that field
 //! is "future use" and for 2019 it is the file generation type: multiplying by it, as
 //! three.js and Blender do, is a known bug, so it is kept in the details and never applied.
 //!
-//! Horizontal ranges map to symmetries (formats.md 1.7): one angle = rotational, 0-90 =
+//! Horizontal ranges map to symmetries (LM-63): one angle = rotational, 0-90 =
 //! quadrant, 0-180 = C0-C180, 90-270 = C90-C270, 0-360 = none; a full circle that stops
 //! short of 360 (0..345) is none, interpolated across the gap back to C0; a partial range
 //! with the right ends (0, 90 only) is still the symmetry its ends name.

@@ -1,11 +1,11 @@
 //! EULUMDAT record -> [`Distribution`].
 //!
 //! cd = value (cd/klm) x CFLI x Phi / 1000, Phi being the flux of lamp set 1 (tools
-//! scale by the first set; the others are alternative configurations, formats.md 2.1).
+//! scale by the first set; the others are alternative configurations).
 //! A negative lamp count means absolute photometry: that flux field then holds the
 //! luminaire's flux, and the distribution has no lamp flux.
 //!
-//! Stored planes by Isym (formats.md 2.2): 0 all Mc planes; 1 one plane (C0); 2 C0..C180;
+//! Stored planes by Isym: 0 all Mc planes; 1 one plane (C0); 2 C0..C180;
 //! 4 C0..C90; 3 Mc/2+1 planes that start at C270 and run through C0 to C90. By the C90-C270
 //! mirror, the file row at C270 + k Dc holds the values of C270 - k Dc, so the rows in
 //! reverse order are the planes C90 .. C270 that [`Symmetry::C90C270`] stores.

@@ -8,7 +8,7 @@ use super::LuminousShape;
 pub const FOOT_M: f64 = 0.3048;
 
 /// The luminous opening of an IES record, in metres. The sign code (which differs between
-/// LM-63-1995 and -2002, formats.md 1.8) is decoded by the reader
+/// LM-63-1995 and -2002) is decoded by the reader
 /// ([`IesFile::luminous_shape`]); here the decoded shape is scaled to metres and put in
 /// candela's frame (length along C0 = the 0-180 plane, width along C90).
 pub fn ies_shape(f: &IesFile, metres_per_unit: f64) -> LuminousShape {

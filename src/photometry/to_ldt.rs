@@ -2,7 +2,7 @@
 //!
 //! Intensities are written in cd/klm: value = cd x 1000 / (Phi x CFLI). Phi is the rated
 //! lamp flux for relative photometry. For absolute photometry (IES lumens -1) LDT has no
-//! "no lamp flux" value, so we follow eulumdat-rs (formats.md 3): the lamp count is
+//! "no lamp flux" value, so we follow eulumdat-rs: the lamp count is
 //! written negative (the EULUMDAT mark of absolute photometry) and the set's flux is the
 //! luminaire flux, integrated exactly from the intensities; cd/klm are per 1000 lm of that
 //! flux, and reading the file back gives the same candelas. An LDT source keeps its own

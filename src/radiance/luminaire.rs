@@ -1,6 +1,6 @@
 //! A [`Distribution`] as a Radiance luminaire: `NAME.rad` (the emitting geometry with a
 //! `brightdata` modifier) and `NAME.dat` (the intensities), in the formats ies2rad writes
-//! (`../shared/research/datasheet.md`, "Radiance luminaire files"), with three changes
+//! (Radiance 5.x: `NAME.rad`, `NAME.dat`, `NAME%.dat` for TILT), with three changes
 //! that make Radiance see what candela sees:
 //!
 //! * **A full-circle `.dat` read through `src_phi`.** ies2rad reads 90-270 files through

@@ -10,7 +10,7 @@
 //! **Why the gate's image has no ambient term.** Progressive refinement usually displays
 //! `B_i + rho_i * R * sum(dB_j A_j) / sum(A_j)` (Cohen's ambient, R = 1 / (1 - rho_avg)), which
 //! spreads the unshot light evenly. In a closed room of uniform reflectance that display has
-//! exactly the converged area-mean at *every* shot (analytic_cases.md AC-13): the mean does not
+//! exactly the converged area-mean at *every* shot (tests/render shows it): the mean does not
 //! change, so a mean-brightness rule on it fires at the first comparison whatever the error.
 //! The gate therefore shades the shot radiosities alone, which only grow, so their mean
 //! tracks how much light is still unshot. [`with_ambient`] exists to show the failure in tests.

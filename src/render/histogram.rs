@@ -2,7 +2,7 @@
 //!
 //! The gate works on **linear luminance** (cd/m^2), never on tone-mapped 8-bit values: an
 //! 8-bit histogram does not move at all for dark early images and its exposure would have to
-//! be fixed before the brightness is known (analytic_cases.md AC-13). The mean of a region is
+//! be fixed before the brightness is known. The mean of a region is
 //! the plain mean of its pixels' luminance, computed from the pixel values (not from bins), in
 //! pixel order, so it is exact and reproducible. The 256-bin histogram is for `histogram.csv`:
 //! log-spaced bins over one range ([`Histogram::fixed_range`], five decades below and above

@@ -1,5 +1,6 @@
 //! The direct and interreflection stages against analytic answers
-//! (../shared/research/analytic_cases.md AC-01..AC-14), on meshes built here.
+//! (point sources over planes, the closed enclosure, form factors of parallel and
+//! perpendicular rectangles), on meshes built here.
 
 use std::sync::Arc;
 
