@@ -29,6 +29,7 @@ mod transform;
 mod transform_corpus;
 mod user_findings_convert;
 mod user_findings_make;
+mod user_findings_messages;
 mod user_findings_outputs;
 mod user_findings_photometry;
 mod user_findings_reports;

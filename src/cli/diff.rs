@@ -26,7 +26,12 @@ pub struct Args {
     pub json: bool,
     /// Largest worst-point difference (% of A's peak) and flux difference (%) that count
     /// as agreeing.
-    #[arg(long, value_name = "PCT", default_value_t = 0.1)]
+    #[arg(
+        long,
+        value_name = "PCT",
+        default_value_t = 0.1,
+        allow_negative_numbers = true
+    )]
     pub tolerance: f64,
     /// Write the two polar curves, overlaid, to this SVG.
     #[arg(long, value_name = "SVG")]

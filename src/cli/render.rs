@@ -37,7 +37,7 @@ pub struct Args {
     #[arg(long, value_name = "NAME")]
     pub solver: Option<String>,
     /// The hierarchical solver's link tolerance (default 1e-3; see `solve --tolerance`).
-    #[arg(long, value_name = "X")]
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
     /// The view to render (a `[[view]]` name; default the first).
     #[arg(long, value_name = "NAME")]

@@ -46,7 +46,7 @@ pub struct Args {
     pub solver: Option<String>,
     /// The hierarchical solver's link tolerance: accepted error per link relative to the
     /// room's mean irradiance (default 1e-3; smaller is closer to the dense matrix, slower).
-    #[arg(long, value_name = "X")]
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
     /// Write the stage dumps into this folder.
     #[arg(long)]
