@@ -28,6 +28,7 @@ mod stage_api;
 mod transform;
 mod transform_corpus;
 mod user_findings_convert;
+mod user_findings_info;
 mod user_findings_make;
 mod user_findings_messages;
 mod user_findings_outputs;

@@ -59,11 +59,25 @@ fn symmetry_text(s: Symmetry) -> &'static str {
     }
 }
 
+/// One `  key            value` line. A value of several lines (a [LUMINAIRE] with [MORE]
+/// lines, a multi-line LDT field) goes on under the value column, so the keys stay a
+/// column of their own.
+fn field(key: &str, value: &str) -> String {
+    let mut out = String::new();
+    let mut lines = value.lines().map(str::trim_end);
+    let first = lines.next().unwrap_or("");
+    out.push_str(&format!("  {key:<15}{first}\n"));
+    for more in lines {
+        out.push_str(&format!("{:17}{more}\n", ""));
+    }
+    out
+}
+
 /// The human summary.
 pub fn human(r: &InfoReport) -> String {
     let (cd, lm) = (r.units.intensity(), r.units.flux());
     let mut s = String::new();
-    let mut line = |k: &str, v: String| s.push_str(&format!("  {k:<15}{v}\n"));
+    let mut line = |k: &str, v: String| s.push_str(&field(k, &v));
     line(
         "format",
         format!(
