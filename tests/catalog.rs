@@ -320,7 +320,13 @@ fn pages_open_in_headless_chromium_without_console_errors() {
         if let Some(anchor) = h.strip_prefix('#') {
             assert!(dom.contains(&format!("id=\"{anchor}\"")), "anchor {h}");
         } else if !h.starts_with("data:") {
-            assert!(out.join(h).is_file(), "link {h} resolves");
+            // A page link may name an anchor on that page (`page.html#warnings`).
+            let (file, anchor) = h.split_once('#').unwrap_or((h, ""));
+            assert!(out.join(file).is_file(), "link {h} resolves");
+            if !anchor.is_empty() {
+                let target = std::fs::read_to_string(out.join(file)).unwrap();
+                assert!(target.contains(&format!("id=\"{anchor}\"")), "anchor {h}");
+            }
         }
     }
     let first = links.iter().find(|h| h.ends_with(".html")).unwrap();

@@ -27,6 +27,7 @@ mod scene;
 mod stage_api;
 mod transform;
 mod transform_corpus;
+mod user_findings_catalog;
 mod user_findings_convert;
 mod user_findings_info;
 mod user_findings_make;

@@ -21,7 +21,7 @@ td.num{text-align:right;white-space:nowrap}td.name{min-width:10em;max-width:20em
 td.file{font-size:.8em;color:#555;min-width:14em;overflow-wrap:anywhere}\
 .diagrams{display:flex;flex-wrap:wrap;gap:1em}figure{margin:0}\
 figcaption{font-size:.85em;color:#555}svg{max-width:100%;height:auto}\
-pre,.kw td{white-space:pre-wrap;margin:0}.errors td{color:#a00}.catalog{font-size:.85em}.catalog td{padding:.1em .4em}.catalog th{padding:.3em .4em}.catalog svg{display:block;width:84px;max-width:none;height:auto}.catalog td.name{min-width:8em;max-width:15em}.catalog td:nth-child(3){max-width:9em}.catalog td.file{min-width:0;font-size:.85em}.catalog td.file div{max-width:9em;white-space:nowrap;overflow:hidden;text-overflow:ellipsis}";
+pre,.kw td{white-space:pre-wrap;margin:0}.errors td{color:#a00}.warnings li{color:#850}td.flag a{color:#850;white-space:nowrap}.catalog{font-size:.85em}.catalog td{padding:.1em .4em}.catalog th{padding:.3em .4em}.catalog svg{display:block;width:84px;max-width:none;height:auto}.catalog td.name{min-width:8em;max-width:15em}.catalog td:nth-child(3){max-width:9em}.catalog td.file{min-width:0;font-size:.85em}.catalog td.file div{max-width:9em;white-space:nowrap;overflow:hidden;text-overflow:ellipsis}";
 
 fn head(out: &mut String, title: &str) {
     let _ = write!(
@@ -89,6 +89,36 @@ fn ugr_pair((cw, ew): (Option<f64>, Option<f64>)) -> String {
     }
 }
 
+/// The "data warnings" block, above the figures so it is read first; nothing when the
+/// data raised no warning.
+fn warnings_html(out: &mut String, warnings: &[String]) {
+    if warnings.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        out,
+        "<section id=\"warnings\" class=\"warnings\">\n<h2>Data warnings ({})</h2>\n<ul>",
+        warnings.len()
+    );
+    for w in warnings {
+        let _ = writeln!(out, "<li>{}</li>", escape(w));
+    }
+    out.push_str("</ul>\n</section>\n");
+}
+
+/// The index's flag cell: the warning count, linked to the page's block; empty when
+/// there are none, so that flagged rows stand out.
+fn flag_cell(s: &Sheet) -> String {
+    match s.warnings.len() {
+        0 => "<td class=\"flag\"></td>".into(),
+        n => format!(
+            "<td class=\"flag\"><a href=\"{}.html#warnings\" title=\"{n} data warning{}\">\u{26a0} {n}</a></td>",
+            s.page,
+            if n == 1 { "" } else { "s" }
+        ),
+    }
+}
+
 /// The datasheet of one luminaire (`<page>.html`).
 pub fn datasheet_html(s: &Sheet) -> String {
     let f = &s.figures;
@@ -114,6 +144,7 @@ pub fn datasheet_html(s: &Sheet) -> String {
         "<p class=\"sub\">{}</p>",
         escape(&sub.join(" \u{b7} "))
     );
+    warnings_html(&mut out, &s.warnings);
     out.push_str("<section class=\"diagrams\">\n<figure class=\"polar\">\n");
     out.push_str(inline_svg(&s.polar_svg));
     out.push_str("<figcaption>Polar intensity diagram</figcaption>\n</figure>\n");
@@ -225,7 +256,7 @@ pub fn index_html(sheets: &[Sheet], failures: &[Failure]) -> String {
         "<table class=\"catalog\">\n<thead><tr><th>Diagram</th><th>Luminaire</th>\
          <th>Manufacturer</th><th>Flux</th><th>LOR</th><th>Max intensity</th>\
          <th>Beam angle</th><th>Field angle</th><th>CIE flux code</th><th>Power</th><th>Efficacy</th>\
-         <th>UGR 4H\u{d7}8H</th><th>L \u{2265}65\u{b0}</th><th>BUG</th><th>Road type</th><th>File</th></tr></thead>\n<tbody>\n",
+         <th>UGR 4H\u{d7}8H</th><th>L \u{2265}65\u{b0}</th><th>BUG</th><th>Road type</th><th>Warnings</th><th>File</th></tr></thead>\n<tbody>\n",
     );
     for s in sheets {
         let f = &s.figures;
@@ -255,6 +286,7 @@ pub fn index_html(sheets: &[Sheet], failures: &[Failure]) -> String {
         for c in cells {
             let _ = write!(out, "<td class=\"num\">{}</td>", escape(&c));
         }
+        out.push_str(&flag_cell(s));
         // One line (ellipsised by the style), the whole path as the tooltip.
         let _ = writeln!(
             out,

@@ -16,7 +16,8 @@ pub use figures::{KeyFigures, key_figures};
 pub use html::{datasheet_html, index_html};
 pub use table::{catalog_csv, summary_json};
 
-use crate::photometry::{Distribution, LuminaireInfo, Symmetry};
+use crate::photometry::report::warning_text;
+use crate::photometry::{Distribution, LuminaireInfo, Symmetry, metrics, validate};
 use crate::plot::{
     Curves, DiagramTitle, PlanePair, PlotError, PlotOptions, cartesian_svg, polar_svg,
 };
@@ -46,6 +47,10 @@ pub struct Sheet {
     pub shape_diagrams: outdoor::ShapeDiagrams,
     /// The datasheet's tables: UGR, luminance, zonal lumens, CU.
     pub tables: DatasheetTables,
+    /// What the reader and the consistency checks found wrong with the data
+    /// (`line:column: message`), shown on the page so that a datasheet of suspect data
+    /// never looks clean.
+    pub warnings: Vec<String>,
 }
 
 /// An input that could not be read: it gets a row in the index's errors section.
@@ -68,9 +73,21 @@ pub fn default_planes(dist: &Distribution) -> Vec<PlanePair> {
 }
 
 impl Sheet {
-    /// Compute the figures and draw the diagrams of one luminaire.
-    pub fn build(source: String, page: String, dist: &Distribution) -> Result<Sheet, PlotError> {
+    /// Compute the figures and draw the diagrams of one luminaire. `reader_warnings` are
+    /// the loader's; the consistency checks of [`crate::photometry::validate`] are added.
+    pub fn build(
+        source: String,
+        page: String,
+        dist: &Distribution,
+        reader_warnings: &[candela_formats::Warning],
+    ) -> Result<Sheet, PlotError> {
         let figures = key_figures(dist);
+        let checks = validate::check(dist, &metrics(dist));
+        let warnings = reader_warnings
+            .iter()
+            .chain(&checks)
+            .map(warning_text)
+            .collect();
         let info = dist.luminaire().clone();
         let mut opts = PlotOptions::for_luminaire(&info);
         opts.planes = default_planes(dist);
@@ -105,6 +122,7 @@ impl Sheet {
             outdoor: outdoor::outdoor_figures(dist),
             shape_diagrams,
             tables: DatasheetTables::of(dist),
+            warnings,
         })
     }
 

@@ -26,7 +26,7 @@ fn csv_num(v: Option<f64>, decimals: usize) -> String {
         .unwrap_or_default()
 }
 
-const COLUMNS: usize = 34;
+const COLUMNS: usize = 35;
 
 /// The CSV header: the same figures as the index, one column per figure, units in names.
 const CSV_HEADER: [&str; COLUMNS] = [
@@ -63,6 +63,7 @@ const CSV_HEADER: [&str; COLUMNS] = [
     "max_luminance_65_cd_m2",
     "bug_rating",
     "road_type",
+    "warning_count",
     "error",
 ];
 
@@ -108,6 +109,7 @@ pub fn catalog_csv(sheets: &[Sheet], failures: &[Failure]) -> String {
             csv_num(s.tables.max_luminance_65_cd_m2(), 0),
             s.outdoor.bug_rating.clone(),
             s.outdoor.road_type.clone(),
+            s.warnings.len().to_string(),
             String::new(),
         ];
         csv_record(&mut out, row.iter().map(String::as_str));
@@ -194,6 +196,7 @@ struct Summary<'a> {
     bug_rating: &'a str,
     road_type: &'a str,
     keywords: Vec<[&'a str; 2]>,
+    warnings: &'a [String],
 }
 
 /// The per-luminaire JSON summary (`<page>.json`), numbers to 6 significant digits.
@@ -243,6 +246,7 @@ pub fn summary_json(s: &Sheet) -> String {
             .iter()
             .map(|(k, v)| [k.as_str(), v.as_str()])
             .collect(),
+        warnings: &s.warnings,
     };
     let mut out = serde_json::to_string_pretty(&summary).unwrap_or_default();
     out.push('\n');

@@ -156,8 +156,13 @@ fn build_one(input: &Input, page: &str) -> Result<Built, Failure> {
         .iter()
         .map(|w| super::load::format_warning(Path::new(&input.shown), w))
         .collect();
-    let sheet = Sheet::build(input.shown.clone(), page.to_string(), &loaded.distribution)
-        .map_err(|e| fail(format!("{given_path}: error: {e}")))?;
+    let sheet = Sheet::build(
+        input.shown.clone(),
+        page.to_string(),
+        &loaded.distribution,
+        &loaded.warnings,
+    )
+    .map_err(|e| fail(format!("{given_path}: error: {e}")))?;
     Ok((sheet, loaded.files_read, warnings))
 }
 

@@ -173,6 +173,15 @@ fn shape_name(s: &super::LuminousShape) -> String {
     }
 }
 
+/// A warning as the reports give it: `line:column: message`, or `message` for one about
+/// the whole file (the file itself is named by the report).
+pub fn warning_text(w: &candela_formats::Warning) -> String {
+    match w.pos {
+        Some(p) => format!("{}:{}: {}", p.line, p.column, w.message),
+        None => w.message.clone(),
+    }
+}
+
 /// Build the report.
 pub fn info_report(
     file: &str,
@@ -235,13 +244,7 @@ pub fn info_report(
             lamp_geometry: t.lamp_geometry,
             pairs: t.angles_deg.len(),
         }),
-        warnings: warnings
-            .iter()
-            .map(|w| match w.pos {
-                Some(p) => format!("{}:{}: {}", p.line, p.column, w.message),
-                None => w.message.clone(),
-            })
-            .collect(),
+        warnings: warnings.iter().map(warning_text).collect(),
     }
 }
 

@@ -1,0 +1,97 @@
+//! Issue 13.7: a catalog keeps what the reader and the consistency checks said about the
+//! data. A datasheet of suspect data has a "data warnings" block, and index.html and
+//! catalog.csv flag the row with the warning count.
+
+use std::path::Path;
+
+use crate::util::{candela_in, fixture, test_dir};
+
+/// One RFC 4180 record (quoted fields may hold commas and doubled quotes).
+fn fields(line: &str) -> Vec<String> {
+    let (mut out, mut cur, mut quoted) = (Vec::new(), String::new(), false);
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                cur.push('"');
+                chars.next();
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => out.push(std::mem::take(&mut cur)),
+            _ => cur.push(c),
+        }
+    }
+    out.push(cur);
+    out
+}
+
+/// catalog.csv's header and rows (one record per line: the writer flattens line breaks).
+fn csv_rows(csv: &str) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut lines = csv.lines().map(fields);
+    let header = lines.next().unwrap();
+    (header, lines.collect())
+}
+
+fn build(dir: &Path) {
+    for f in [
+        "ldt/trailing_garbage.ldt",
+        "corpus/ies/photompy__B1.5_module_UV222.ies",
+        "corpus/ldt/eulumdat-luminance__sample_01_isym1.ldt",
+    ] {
+        let name = Path::new(f).file_name().unwrap();
+        std::fs::copy(fixture(f), dir.join("in").join(name)).unwrap();
+    }
+    let o = candela_in(dir, &["catalog", "in", "-o", "out"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+#[test]
+fn datasheets_of_suspect_data_show_their_warnings() {
+    let dir = test_dir("findings_catalog_warnings");
+    std::fs::create_dir_all(dir.join("in")).unwrap();
+    build(&dir);
+    let out = dir.join("out");
+    let page = std::fs::read_to_string(out.join("trailing_garbage.html")).unwrap();
+    assert!(
+        page.contains(
+            "<h2>Data warnings (1)</h2>\n<ul>\n<li>219:1: 4 value(s) after the last intensity"
+        ),
+        "{page}"
+    );
+    let uv = std::fs::read_to_string(out.join("photompy__B1.5_module_UV222.html")).unwrap();
+    assert!(
+        uv.contains("<li>intensities are in mW/sr, not candela"),
+        "the consistency checks count too"
+    );
+    let clean =
+        std::fs::read_to_string(out.join("eulumdat-luminance__sample_01_isym1.html")).unwrap();
+    assert!(
+        !clean.contains("Data warnings"),
+        "a clean file has no block"
+    );
+
+    let index = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(index.contains("<th>Warnings</th>"));
+    assert!(
+        index.contains("<a href=\"trailing_garbage.html#warnings\" title=\"1 data warning\">"),
+        "{index}"
+    );
+    assert_eq!(index.matches("<td class=\"flag\"></td>").count(), 1);
+
+    let (header, rows) = csv_rows(&std::fs::read_to_string(out.join("catalog.csv")).unwrap());
+    let col = header.iter().position(|h| h == "warning_count").unwrap();
+    let count = |page: &str| {
+        rows.iter()
+            .find(|r| r[0] == page)
+            .map(|r| r[col].clone())
+            .unwrap()
+    };
+    assert_eq!(count("trailing_garbage"), "1");
+    assert_eq!(count("photompy__B1.5_module_UV222"), "1");
+    assert_eq!(count("eulumdat-luminance__sample_01_isym1"), "0");
+
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("trailing_garbage.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["warnings"].as_array().map(Vec::len), Some(1));
+}
