@@ -115,6 +115,7 @@ fn catalog_builds_pages_index_csv_and_an_errors_section() {
     assert_eq!(
         names,
         [
+            ".candela-manifest",
             "catalog.csv",
             "downlight-2.html",
             "downlight-2.json",
@@ -233,6 +234,7 @@ fn same_bytes_at_any_thread_count_and_a_rerun_rewrites_nothing() {
     assert_eq!(
         changed,
         [
+            ".candela-manifest",
             "catalog.csv",
             "index.html",
             "wallwasher.html",
@@ -402,8 +404,8 @@ fn the_corpus_catalog_has_a_row_per_file_and_the_same_bytes_at_1_and_2_threads()
     );
     assert_eq!(
         files.len(),
-        2 * 84 + 2,
-        "a page and a summary per file, index, CSV"
+        2 * 84 + 3,
+        "a page and a summary per file, index, CSV, manifest"
     );
     let index = String::from_utf8(files["index.html"].clone()).unwrap();
     assert_eq!(index.matches("<tr class=\"luminaire\">").count(), 84);

@@ -95,3 +95,59 @@ fn datasheets_of_suspect_data_show_their_warnings() {
             .unwrap();
     assert_eq!(json["warnings"].as_array().map(Vec::len), Some(1));
 }
+
+/// Issue 13.5: a build into a folder that held a larger catalog removes the pages it no
+/// longer lists, but only files candela wrote and nobody changed since.
+#[test]
+fn a_smaller_catalog_removes_the_pages_it_no_longer_lists() {
+    let dir = test_dir("findings_catalog_stale");
+    std::fs::create_dir_all(dir.join("in")).unwrap();
+    build(&dir);
+    let out = dir.join("out");
+    let listed = |p: &str| out.join(p).is_file();
+    assert!(listed("trailing_garbage.html") && listed("photompy__B1.5_module_UV222.json"));
+    let manifest = std::fs::read_to_string(out.join(".candela-manifest")).unwrap();
+    assert_eq!(manifest.lines().filter(|l| !l.starts_with('#')).count(), 8);
+
+    // Someone's own page, and a datasheet edited by hand.
+    std::fs::write(out.join("notes.html"), "<p>mine</p>\n").unwrap();
+    let edited = out.join("photompy__B1.5_module_UV222.html");
+    let mut page = std::fs::read_to_string(&edited).unwrap();
+    page.push_str("<!-- checked by hand -->\n");
+    std::fs::write(&edited, page).unwrap();
+
+    let one = fixture("corpus/ldt/eulumdat-luminance__sample_01_isym1.ldt");
+    let o = candela_in(&dir, &["catalog", one.to_str().unwrap(), "-o", "out"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    let mut left: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    left.sort();
+    assert_eq!(
+        left,
+        [
+            ".candela-manifest",
+            "catalog.csv",
+            "eulumdat-luminance__sample_01_isym1.html",
+            "eulumdat-luminance__sample_01_isym1.json",
+            "index.html",
+            "notes.html",
+            "photompy__B1.5_module_UV222.html",
+        ]
+    );
+    assert!(
+        err.contains("photompy__B1.5_module_UV222.html: warning: no longer in the catalog, but changed since candela wrote it; kept"),
+        "{err}"
+    );
+    assert!(err.contains("3 stale removed"), "{err}");
+    // The manifest now lists only this build's files: a third build removes nothing more
+    // and leaves the hand-edited page alone again.
+    let manifest = std::fs::read_to_string(out.join(".candela-manifest")).unwrap();
+    assert!(!manifest.contains("photompy"), "{manifest}");
+    let o = candela_in(&dir, &["catalog", one.to_str().unwrap(), "-o", "out"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("0 files rewritten, 0 stale removed"), "{err}");
+    assert!(edited.is_file());
+}

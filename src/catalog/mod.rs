@@ -8,6 +8,7 @@
 mod datasheet_tables;
 mod figures;
 mod html;
+pub mod manifest;
 pub mod outdoor;
 mod table;
 

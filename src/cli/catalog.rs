@@ -6,6 +6,7 @@
 //! file system or the thread count. Results are collected in input order; each output is
 //! compared with what is on disk and only changed files are rewritten.
 
+use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -13,6 +14,9 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 
 use super::{CliError, Ctx};
+use crate::catalog::manifest::{
+    MANIFEST_NAME, Manifest, fnv1a_64, parse_manifest, render_manifest, stale,
+};
 use crate::catalog::{
     Failure, Sheet, catalog_csv, datasheet_html, index_html, page_names, summary_json,
 };
@@ -180,6 +184,51 @@ fn progress(len: usize, quiet: bool) -> ProgressBar {
     bar
 }
 
+/// The manifest an earlier build left in `dir` (empty when there is none).
+fn read_manifest(dir: &Path) -> Manifest {
+    std::fs::read_to_string(dir.join(MANIFEST_NAME))
+        .map(|t| parse_manifest(&t))
+        .unwrap_or_default()
+}
+
+/// Remove the files an earlier build wrote that this one did not, when they still hold
+/// the bytes candela wrote; then record what the folder now holds of candela's. Returns
+/// how many were removed. A stale file that was changed since is kept, with a warning;
+/// one that cannot be removed stays in the manifest, so a later build tries again.
+fn remove_stale(
+    dir: &Path,
+    previous: &Manifest,
+    mut now: Manifest,
+    ctx: &Ctx,
+) -> Result<usize, CliError> {
+    let current: BTreeSet<String> = now.keys().cloned().collect();
+    let mut removed = 0;
+    for (name, hash) in stale(previous, &current) {
+        let path = dir.join(&name);
+        match std::fs::read(&path) {
+            Err(_) => {} // gone already
+            Ok(bytes) if fnv1a_64(&bytes) != hash => ctx.warn(&format!(
+                "{}: warning: no longer in the catalog, but changed since candela wrote it; kept",
+                path.display()
+            )),
+            Ok(_) => match std::fs::remove_file(&path) {
+                Ok(()) => removed += 1,
+                Err(e) => {
+                    ctx.warn(&format!(
+                        "{}: warning: no longer in the catalog, but cannot be removed: {e}",
+                        path.display()
+                    ));
+                    now.insert(name, hash);
+                }
+            },
+        }
+    }
+    let mut manifest = AtomicOutputs::new();
+    manifest.add(dir.join(MANIFEST_NAME), render_manifest(&now));
+    manifest.commit().map_err(|e| CliError::io(dir, &e))?;
+    Ok(removed)
+}
+
 /// Run `candela catalog`.
 pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     if args.inputs.iter().any(|p| p.as_os_str() == "-") {
@@ -230,23 +279,35 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
         }
     }
     let dir = &args.output;
-    let mut outputs = AtomicOutputs::new();
+    let mut pages: Vec<(String, String)> = Vec::new();
     for s in &sheets {
-        outputs.add(dir.join(format!("{}.html", s.page)), datasheet_html(s));
-        outputs.add(dir.join(format!("{}.json", s.page)), summary_json(s));
+        pages.push((format!("{}.html", s.page), datasheet_html(s)));
+        pages.push((format!("{}.json", s.page), summary_json(s)));
     }
-    outputs.add(dir.join("catalog.csv"), catalog_csv(&sheets, &failures));
+    pages.push(("catalog.csv".into(), catalog_csv(&sheets, &failures)));
+    let index_bytes = index_html(&sheets, &failures);
+    let mut written_now: Manifest = pages
+        .iter()
+        .map(|(n, b)| (n.clone(), fnv1a_64(b.as_bytes())))
+        .collect();
+    written_now.insert("index.html".into(), fnv1a_64(index_bytes.as_bytes()));
+    let mut outputs = AtomicOutputs::new();
+    for (name, bytes) in pages {
+        outputs.add(dir.join(name), bytes);
+    }
     let index = dir.join("index.html");
-    outputs.add_main(&index, index_html(&sheets, &failures));
+    outputs.add_main(&index, index_bytes);
     if let Some(dep) = &args.depfile {
         outputs.add(
             dep,
             super::depfile::render(std::slice::from_ref(&index), &read),
         );
     }
+    let previous = read_manifest(dir);
     let written = outputs.commit().map_err(|e| CliError::io(dir, &e))?;
+    let removed = remove_stale(dir, &previous, written_now, ctx)?;
     ctx.warn(&format!(
-        "catalog: {} luminaires, {} failed, {written} files rewritten in {}",
+        "catalog: {} luminaires, {} failed, {written} files rewritten, {removed} stale removed in {}",
         sheets.len(),
         failures.len(),
         dir.display()
