@@ -164,7 +164,7 @@ fn catalog_builds_pages_index_csv_and_an_errors_section() {
     assert!(lines[3].contains(",2000.0,"), "{}", lines[3]);
     let json: serde_json::Value = serde_json::from_slice(&files["wallwasher.json"]).unwrap();
     assert_eq!(json["candela_artifact"], "catalog_summary");
-    assert_eq!(json["max_cd"], 2000.0);
+    assert_eq!(json["max_intensity_cd"], 2000.0);
     assert_eq!(json["keywords"][1][1], "LED <3000 K>");
     let sheet = String::from_utf8(files["wallwasher.html"].clone()).unwrap();
     assert_eq!(

@@ -36,4 +36,5 @@ mod user_findings_outputs;
 mod user_findings_photometry;
 mod user_findings_reports;
 mod user_findings_scene;
+mod user_findings_vocabulary;
 mod util;

@@ -4,30 +4,11 @@
 
 use std::path::Path;
 
-use crate::util::{candela_in, fixture, test_dir};
-
-/// One RFC 4180 record (quoted fields may hold commas and doubled quotes).
-fn fields(line: &str) -> Vec<String> {
-    let (mut out, mut cur, mut quoted) = (Vec::new(), String::new(), false);
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match (c, quoted) {
-            ('"', true) if chars.peek() == Some(&'"') => {
-                cur.push('"');
-                chars.next();
-            }
-            ('"', _) => quoted = !quoted,
-            (',', false) => out.push(std::mem::take(&mut cur)),
-            _ => cur.push(c),
-        }
-    }
-    out.push(cur);
-    out
-}
+use crate::util::{candela_in, csv_fields, fixture, test_dir};
 
 /// catalog.csv's header and rows (one record per line: the writer flattens line breaks).
 fn csv_rows(csv: &str) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut lines = csv.lines().map(fields);
+    let mut lines = csv.lines().map(csv_fields);
     let header = lines.next().unwrap();
     (header, lines.collect())
 }

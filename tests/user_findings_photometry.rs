@@ -64,7 +64,7 @@ fn plots_and_catalog_pages_of_a_radiometric_file_use_its_units() {
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let row: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = |name: &str| row[header.iter().position(|h| *h == name).unwrap()];
-    assert_eq!((col("intensity_unit"), col("flux_unit")), ("mW/sr", "mW"));
+    assert_eq!((col("units_intensity"), col("units_flux")), ("mW/sr", "mW"));
     assert_eq!(col("efficacy_lm_per_w"), "");
     // 12.6 W in (record B), the integrated flux in mW out.
     let flux_mw: f64 = col("flux_lm").parse().unwrap();

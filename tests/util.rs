@@ -55,3 +55,22 @@ pub fn scene_luminaires(scene: &candela::scene::Scene) -> Vec<candela::radiosity
         .map(|(_, _, l)| l)
         .collect()
 }
+
+/// One RFC 4180 record (quoted fields may hold commas and doubled quotes).
+pub fn csv_fields(line: &str) -> Vec<String> {
+    let (mut out, mut cur, mut quoted) = (Vec::new(), String::new(), false);
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                cur.push('"');
+                chars.next();
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => out.push(std::mem::take(&mut cur)),
+            _ => cur.push(c),
+        }
+    }
+    out.push(cur);
+    out
+}

@@ -168,7 +168,11 @@ pub fn datasheet_html(s: &Sheet) -> String {
         "Light output ratio",
         &show(f.lor.map(|x| x * 100.0), 1, "%"),
     );
-    row(&mut out, "Maximum intensity", &show(Some(f.max_cd), 1, cd));
+    row(
+        &mut out,
+        "Maximum intensity",
+        &show(Some(f.max_intensity_cd), 1, cd),
+    );
     row(
         &mut out,
         "Beam angle (50 %), C0-C180 / C90-C270",
@@ -187,7 +191,7 @@ pub fn datasheet_html(s: &Sheet) -> String {
     row(
         &mut out,
         "CIE flux code",
-        f.cie_flux_code.as_deref().unwrap_or("\u{2013}"),
+        &f.cie_flux_code_text().unwrap_or_else(|| "\u{2013}".into()),
     );
     row(&mut out, "Input power", &show(f.input_watts, 1, "W"));
     row(
@@ -272,10 +276,10 @@ pub fn index_html(sheets: &[Sheet], failures: &[Failure]) -> String {
         let cells = [
             show(f.flux_lm, 0, f.units.flux()),
             show(f.lor.map(|x| x * 100.0), 1, "%"),
-            show(Some(f.max_cd), 0, f.units.intensity()),
+            show(Some(f.max_intensity_cd), 0, f.units.intensity()),
             pair(f.beam_angle_deg, f.beam_shape),
             pair(f.field_angle_deg, f.field_shape),
-            f.cie_flux_code.clone().unwrap_or_else(|| "\u{2013}".into()),
+            f.cie_flux_code_text().unwrap_or_else(|| "\u{2013}".into()),
             show(f.input_watts, 1, "W"),
             flux_per_watt(f),
             ugr_pair(s.tables.ugr_datasheet()),

@@ -150,29 +150,6 @@ fn ro(x: Option<f64>) -> Option<f64> {
     x.map(r)
 }
 
-/// The shape's name: a round opening (equal axes) is named as such — `disk`, `cylinder`
-/// (vertical, circular), `sphere` — rather than as an ellipse with equal axes.
-fn shape_name(s: &super::LuminousShape) -> String {
-    use super::LuminousShape as L;
-    let round = |a: &f64, b: &f64, yes: &str, no: &str| if a == b { yes } else { no }.to_string();
-    match s {
-        L::Point => "point".into(),
-        L::Rectangle { .. } => "rectangle".into(),
-        L::Box { .. } => "box".into(),
-        L::Ellipse { length_m, width_m } => round(length_m, width_m, "disk", "ellipse"),
-        L::VerticalCylinder {
-            length_m, width_m, ..
-        } => round(length_m, width_m, "cylinder", "vertical_cylinder"),
-        L::Ellipsoid {
-            length_m,
-            width_m,
-            height_m,
-        } if length_m == width_m && width_m == height_m => "sphere".into(),
-        L::Ellipsoid { .. } => "ellipsoid".into(),
-        L::Other { description, .. } => description.clone(),
-    }
-}
-
 /// A warning as the reports give it: `line:column: message`, or `message` for one about
 /// the whole file (the file itself is named by the report).
 pub fn warning_text(w: &candela_formats::Warning) -> String {
@@ -226,7 +203,7 @@ pub fn info_report(
         field_shape: m.field_shape,
         angle_definition: ANGLE_DEFINITION,
         luminous_opening: Opening {
-            shape: shape_name(&info.luminous_shape),
+            shape: info.luminous_shape.name().to_string(),
             length_m: r(l),
             width_m: r(w),
             height_m: r(h),
@@ -245,35 +222,5 @@ pub fn info_report(
             pairs: t.angles_deg.len(),
         }),
         warnings: warnings.iter().map(warning_text).collect(),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::super::LuminousShape as L;
-    use super::shape_name;
-
-    #[test]
-    fn round_openings_are_named_round() {
-        let e = |l, w| L::Ellipse {
-            length_m: l,
-            width_m: w,
-        };
-        let c = |l, w| L::VerticalCylinder {
-            length_m: l,
-            width_m: w,
-            height_m: 0.1,
-        };
-        let s = |l, w, h| L::Ellipsoid {
-            length_m: l,
-            width_m: w,
-            height_m: h,
-        };
-        assert_eq!(shape_name(&e(0.2, 0.2)), "disk");
-        assert_eq!(shape_name(&e(0.3, 0.2)), "ellipse");
-        assert_eq!(shape_name(&c(0.2, 0.2)), "cylinder");
-        assert_eq!(shape_name(&c(0.2, 0.3)), "vertical_cylinder");
-        assert_eq!(shape_name(&s(0.2, 0.2, 0.2)), "sphere");
-        assert_eq!(shape_name(&s(0.2, 0.2, 0.3)), "ellipsoid");
     }
 }

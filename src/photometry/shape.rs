@@ -102,6 +102,42 @@ pub fn ies_shape(f: &IesFile, metres_per_unit: f64) -> LuminousShape {
     }
 }
 
+impl LuminousShape {
+    /// The shape's one name, used by every report (info, datasheets, the catalog's JSON
+    /// and CSV): snake_case, and a round opening named as such (`disk`,
+    /// `vertical_cylinder`, `sphere`) rather than as an ellipse with equal axes.
+    pub fn name(&self) -> &'static str {
+        use LuminousShape as L;
+        let round = |a: &f64, b: &f64, yes, no| if a == b { yes } else { no };
+        match self {
+            L::Point => "point",
+            L::Rectangle { .. } => "rectangle",
+            L::Box { .. } => "box",
+            L::Ellipse { length_m, width_m } => round(length_m, width_m, "disk", "ellipse"),
+            L::VerticalCylinder {
+                length_m, width_m, ..
+            } => round(
+                length_m,
+                width_m,
+                "vertical_cylinder",
+                "vertical_elliptic_cylinder",
+            ),
+            L::Ellipsoid {
+                length_m,
+                width_m,
+                height_m,
+            } if length_m == width_m && width_m == height_m => "sphere",
+            L::Ellipsoid { .. } => "ellipsoid",
+            L::Other { description, .. } => match description.as_str() {
+                HCYL_C0 => "horizontal_cylinder_c0",
+                HCYL_C90 => "horizontal_cylinder_c90",
+                VDISK => "vertical_disk",
+                _ => "unrecognised",
+            },
+        }
+    }
+}
+
 /// The description of a horizontal cylinder along C0.
 pub const HCYL_C0: &str =
     "horizontal cylinder along C0 (the 0-180 plane, the photometric horizontal)";
@@ -218,5 +254,55 @@ pub fn ldt_luminous_mm(shape: &LuminousShape) -> (f64, f64, f64, bool) {
         (mm(along_c0), 0.0, mm(h), exact)
     } else {
         (mm(along_c90), mm(along_c0), mm(h), exact)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use LuminousShape as L;
+
+    #[test]
+    fn every_shape_has_one_snake_case_name_and_round_ones_are_named_round() {
+        let e = |l, w| L::Ellipse {
+            length_m: l,
+            width_m: w,
+        };
+        let c = |l, w| L::VerticalCylinder {
+            length_m: l,
+            width_m: w,
+            height_m: 0.1,
+        };
+        let s = |l, w, h| L::Ellipsoid {
+            length_m: l,
+            width_m: w,
+            height_m: h,
+        };
+        let o = |d: &str| L::Other {
+            length_m: 0.1,
+            width_m: 0.1,
+            height_m: 0.1,
+            description: d.to_string(),
+        };
+        let names = [
+            (L::Point, "point"),
+            (e(0.2, 0.2), "disk"),
+            (e(0.3, 0.2), "ellipse"),
+            (c(0.2, 0.2), "vertical_cylinder"),
+            (c(0.2, 0.3), "vertical_elliptic_cylinder"),
+            (s(0.2, 0.2, 0.2), "sphere"),
+            (s(0.2, 0.2, 0.3), "ellipsoid"),
+            (o(HCYL_C0), "horizontal_cylinder_c0"),
+            (o(HCYL_C90), "horizontal_cylinder_c90"),
+            (o(VDISK), "vertical_disk"),
+            (o("something else"), "unrecognised"),
+        ];
+        for (shape, name) in names {
+            assert_eq!(shape.name(), name);
+            assert!(
+                name.chars()
+                    .all(|ch| ch.is_ascii_lowercase() || ch.is_ascii_digit() || ch == '_')
+            );
+        }
     }
 }
