@@ -29,6 +29,7 @@ mod transform;
 mod transform_corpus;
 mod user_findings_catalog;
 mod user_findings_convert;
+mod user_findings_gonio;
 mod user_findings_info;
 mod user_findings_make;
 mod user_findings_messages;

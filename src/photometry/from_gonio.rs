@@ -23,7 +23,9 @@
 //! Warnings: negative lux (used as 0), outliers (see [`find_outliers`]), unmeasured grid
 //! points, and a distance shorter than five times the largest luminous dimension (the
 //! photometric distance rule: closer, the luminaire is not a point and inverse-square
-//! fails).
+//! fails), nadir or zenith readings that differ between C-planes, and a forced symmetry
+//! whose mirror planes disagree beyond the detection tolerance
+//! ([`super::gonio_checks`]). A log with fewer than two gamma angles is an error.
 
 use std::collections::BTreeMap;
 
@@ -465,6 +467,28 @@ fn fold(symmetry: Symmetry, cs: &[f64], rows: &[Vec<f64>]) -> Option<Folded> {
     Some((out_c, out_rows, deviation, paired))
 }
 
+/// The measured readings at gamma 0 and 180 (each pole with its (C, cd, first line) per
+/// plane), for [`super::gonio_checks::pole_agreement`].
+fn pole_readings(
+    cs: &[f64],
+    gs: &[f64],
+    grid: &[Vec<Option<f64>>],
+    cells: &BTreeMap<(usize, usize), Vec<(f64, u32)>>,
+) -> Vec<super::gonio_checks::PoleReadings> {
+    let poles = gs
+        .iter()
+        .enumerate()
+        .filter(|(_, g)| **g == 0.0 || **g == 180.0);
+    poles
+        .map(|(j, g)| {
+            let at: Vec<(f64, f64, u32)> = (0..cs.len())
+                .filter_map(|i| Some((cs[i], grid[i][j]?, cells.get(&(i, j))?[0].1)))
+                .collect();
+            (*g, at)
+        })
+        .collect()
+}
+
 /// Convert a log to a distribution.
 pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConversion, GonioError> {
     if input.readings.is_empty() {
@@ -490,6 +514,7 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
     .into_iter()
     .map(|g| g.clamp(0.0, 180.0))
     .collect();
+    super::gonio_checks::enough_gamma_angles(&gs, input.readings[0].line)?;
     // Average repeated readings.
     let mut cells: BTreeMap<(usize, usize), Vec<(f64, u32)>> = BTreeMap::new();
     for (r, &v) in input.readings.iter().zip(&cd) {
@@ -539,6 +564,11 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
         ));
     }
     let peak = grid.iter().flatten().flatten().cloned().fold(0.0, f64::max);
+    warnings.extend(super::gonio_checks::pole_agreement(
+        &pole_readings(&cs, &gs, &grid, &cells),
+        peak,
+        opt.symmetry_tolerance,
+    ));
     for (i, j, e) in find_outliers(&grid, peak) {
         let line = cells[&(i, j)][0].1;
         warnings.push(Warning::at(
@@ -621,6 +651,14 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
             }
         }
     };
+    if opt.symmetry.is_some() {
+        warnings.extend(super::gonio_checks::forced_symmetry(
+            symmetry,
+            deviation,
+            peak,
+            opt.symmetry_tolerance,
+        ));
+    }
     if opt.symmetry.is_none() && !paired && cs.len() > 1 && symmetry != Symmetry::None {
         warnings.push(Warning::file(
             "symmetry-assumed",

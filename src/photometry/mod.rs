@@ -41,6 +41,7 @@ pub mod flux;
 pub mod from_gonio;
 pub mod from_ies;
 pub mod from_ldt;
+mod gonio_checks;
 mod info;
 pub mod load;
 pub mod metrics;

@@ -26,13 +26,15 @@ fn log_of_isotropic_and_cosine_sources_reproduces_intensity_and_flux() {
         Symmetry::Rotational,
         PI * 1000.0,
     );
-    // AC-02 (b): asymmetric in C, flux still pi * 1000.
+    // AC-02 (b): asymmetric in C, flux still pi * 1000 (the C terms integrate to 0 over
+    // the circle). The asymmetry grows with sin(gamma): the nadir is one direction and
+    // reads the same on every plane, as a real luminaire does.
     check_log_round_trip(
         "AC-02(b)",
         |c, g| {
             let (c, g) = (c.to_radians(), g.to_radians());
             if g < std::f64::consts::FRAC_PI_2 {
-                1000.0 * g.cos() * (1.0 + 0.5 * c.cos() + 0.25 * c.sin())
+                1000.0 * g.cos() * (1.0 + (0.5 * c.cos() + 0.25 * c.sin()) * g.sin())
             } else {
                 0.0
             }
@@ -47,7 +49,7 @@ fn log_of_isotropic_and_cosine_sources_reproduces_intensity_and_flux() {
         |c, g| {
             let (c, g) = (c.to_radians(), g.to_radians());
             if g < std::f64::consts::FRAC_PI_2 {
-                1000.0 * g.cos() * (1.0 + 0.5 * (2.0 * c).cos())
+                1000.0 * g.cos() * (1.0 + 0.5 * (2.0 * c).cos() * g.sin())
             } else {
                 0.0
             }
@@ -191,7 +193,12 @@ fn log_errors_name_the_line() {
             .contains("not a finite number")
     );
     // Forced quadrant symmetry needs C0 and C90 (or mirror images).
-    let log = simple_log(&[(0.0, 0.0, 5.0), (45.0, 0.0, 5.0)]);
+    let log = simple_log(&[
+        (0.0, 0.0, 5.0),
+        (0.0, 10.0, 5.0),
+        (45.0, 0.0, 5.0),
+        (45.0, 10.0, 5.0),
+    ]);
     let forced = GonioOptions {
         symmetry: Some(Symmetry::Quadrant),
         ..GonioOptions::default()
@@ -203,9 +210,8 @@ fn log_errors_name_the_line() {
             .contains("symmetry quadrant needs planes C0 and C90"),
         "{e}"
     );
-    // One reading: a one-point distribution, no NaN.
-    let c = from_gonio(&simple_log(&[(0.0, 0.0, 5.0)]), &opt).unwrap();
-    assert_eq!(c.flux_lm, 0.0);
+    // One reading is no distribution (issue 13.24; tests/user_findings_gonio.rs).
+    assert!(from_gonio(&simple_log(&[(0.0, 0.0, 5.0)]), &opt).is_err());
 }
 
 #[test]
@@ -236,7 +242,14 @@ fn forced_symmetry_averages_mirror_planes() {
     let c = from_gonio(&simple_log(&v), &GonioOptions::default()).unwrap();
     assert_eq!(c.distribution.symmetry(), Symmetry::None);
     // Planes only on 0..90: quadrant, with a warning that it is assumed.
-    let v = [(0.0, 0.0, 10.0), (45.0, 0.0, 8.0), (90.0, 0.0, 6.0)];
+    let v = [
+        (0.0, 0.0, 10.0),
+        (0.0, 90.0, 6.0),
+        (45.0, 0.0, 10.0),
+        (45.0, 90.0, 5.0),
+        (90.0, 0.0, 10.0),
+        (90.0, 90.0, 4.0),
+    ];
     let c = from_gonio(&simple_log(&v), &GonioOptions::default()).unwrap();
     assert_eq!(c.distribution.symmetry(), Symmetry::Quadrant);
     let w = c
