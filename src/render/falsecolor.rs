@@ -4,8 +4,8 @@
 //! The scale is linear from 0 to a "nice" top (1, 2, 2.5 or 5 x 10^k) at or above the 99th
 //! percentile of the quantity over the pixels that see a surface, so one hot spot does not
 //! squash the rest; values above the top show white, pixels that see nothing show black.
-//! The legend strip is drawn to the right of the picture: each band's colour with its lower
-//! bound, the unit at the top.
+//! The legend strip is drawn to the right of the picture: the unit at the top, the bands,
+//! and the eleven band limits labelled on the boundaries between bands.
 
 use super::font::draw_text;
 use super::raster::{NO_PATCH, Visibility};
@@ -98,6 +98,102 @@ fn label(x: f64) -> String {
     }
 }
 
+/// Where the legend puts things, for a picture `height` pixels high.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LegendLayout {
+    /// Font scale (each 3x5 glyph pixel is `scale` x `scale`).
+    pub scale: u32,
+    /// Top row of the unit.
+    pub unit_y: u32,
+    /// Row of the boundary at the top of the scale; boundary k (value top x (10 - k) / 10)
+    /// is at `first_limit_y + k * band_h`.
+    pub first_limit_y: u32,
+    /// Rows per band.
+    pub band_h: u32,
+}
+
+impl LegendLayout {
+    /// The layout: the font as large as the strip allows for the height (legible beside
+    /// a big picture), a margin above the unit, and half a glyph's room beyond the top and
+    /// bottom limits, so that their labels, centred on the limits, are never cut off.
+    pub fn for_height(height: u32) -> LegendLayout {
+        let scale = match height {
+            0..120 => 1,
+            120..480 => 2,
+            _ => 3,
+        };
+        let glyph_h = 5 * scale;
+        let unit_y = 2 * scale;
+        let first_limit_y = unit_y + glyph_h + 2 * scale + glyph_h / 2 + 1;
+        let last = height.saturating_sub(2 * scale + glyph_h / 2 + 2);
+        let band_h = (last.saturating_sub(first_limit_y) / 10).max(1);
+        LegendLayout {
+            scale,
+            unit_y,
+            first_limit_y,
+            band_h,
+        }
+    }
+}
+
+type Rect = (std::ops::Range<u32>, std::ops::Range<u32>);
+
+/// Paint the pixels of `(xs, ys)` (clipped to the buffer) in `c`.
+fn fill(buf: &mut [u8], (ow, h): (u32, u32), (xs, ys): Rect, c: [u8; 3]) {
+    for y in ys.start..ys.end.min(h) {
+        for x in xs.start..xs.end.min(ow) {
+            let o = (y as usize * ow as usize + x as usize) * 3;
+            buf[o..o + 3].copy_from_slice(&c);
+        }
+    }
+}
+
+/// Draw the legend strip into columns `x0..` of `buf` (packed RGB8, `(width, height)`):
+/// white, the unit on top, the ten bands from high (top) to low, and each of the eleven
+/// band limits labelled on its boundary with a tick, so a label is a limit, not a band's
+/// centre.
+pub fn draw_legend(buf: &mut [u8], (ow, h): (u32, u32), x0: u32, q: Quantity, top: f64) {
+    for y in 0..h as usize {
+        for x in x0 as usize..ow as usize {
+            let o = (y * ow as usize + x) * 3;
+            buf[o..o + 3].copy_from_slice(&[255, 255, 255]);
+        }
+    }
+    let l = LegendLayout::for_height(h);
+    let glyph_h = 5 * l.scale;
+    draw_text(
+        buf,
+        (ow, h),
+        (x0 + 4, l.unit_y),
+        l.scale,
+        q.unit(),
+        [0, 0, 0],
+    );
+    for b in 0..10u32 {
+        let y0 = l.first_limit_y + b * l.band_h;
+        fill(
+            buf,
+            (ow, h),
+            (x0 + 4..x0 + 18, y0..y0 + l.band_h),
+            BANDS[9 - b as usize],
+        );
+    }
+    for k in 0..=10u32 {
+        let y = l.first_limit_y + k * l.band_h;
+        fill(buf, (ow, h), (x0 + 18..x0 + 21, y..y + 1), [0, 0, 0]);
+        let value = top * f64::from(10 - k) / 10.0;
+        let ty = y.saturating_sub(glyph_h / 2);
+        draw_text(
+            buf,
+            (ow, h),
+            (x0 + 22, ty),
+            l.scale,
+            &label(value),
+            [0, 0, 0],
+        );
+    }
+}
+
 /// Render the false-colour picture with its legend: packed RGB8 of size
 /// `(width + LEGEND_PX) x height`, and the scale top used.
 pub fn falsecolor(
@@ -130,38 +226,7 @@ pub fn falsecolor(
             buf[o..o + 3].copy_from_slice(&c);
         }
     }
-    // Legend: white strip, unit on top, bands from high (top) to low.
-    for y in 0..h as usize {
-        for x in w as usize..ow as usize {
-            let o = (y * ow as usize + x) * 3;
-            buf[o..o + 3].copy_from_slice(&[255, 255, 255]);
-        }
-    }
-    let scale = if h >= 200 { 2 } else { 1 };
-    let glyph_h = 5 * scale;
-    let title_h = glyph_h + 4;
-    draw_text(&mut buf, (ow, h), (w + 4, 2), scale, q.unit(), [0, 0, 0]);
-    let band_h = ((h.saturating_sub(title_h + 2)) / 10).max(1);
-    for b in 0..10u32 {
-        let band = 9 - b as usize;
-        let y0 = title_h + b * band_h;
-        for y in y0..(y0 + band_h).min(h) {
-            for x in w + 4..w + 18 {
-                let o = (y as usize * ow as usize + x as usize) * 3;
-                buf[o..o + 3].copy_from_slice(&BANDS[band]);
-            }
-        }
-        let lo = top * band as f64 / 10.0;
-        let ty = y0 + band_h.saturating_sub(glyph_h) / 2;
-        draw_text(
-            &mut buf,
-            (ow, h),
-            (w + 21, ty),
-            scale,
-            &label(lo),
-            [0, 0, 0],
-        );
-    }
+    draw_legend(&mut buf, (ow, h), w, q, top);
     (buf, ow, top)
 }
 

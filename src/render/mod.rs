@@ -12,7 +12,7 @@
 
 pub mod camera;
 pub mod falsecolor;
-mod font;
+pub mod font;
 pub mod gate;
 pub mod histogram;
 pub mod output;
