@@ -35,6 +35,7 @@ mod user_findings_make;
 mod user_findings_messages;
 mod user_findings_outputs;
 mod user_findings_photometry;
+mod user_findings_positions;
 mod user_findings_render;
 mod user_findings_reports;
 mod user_findings_scene;

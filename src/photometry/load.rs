@@ -87,6 +87,8 @@ pub enum LoadError {
     Photometry {
         /// The file.
         file: PathBuf,
+        /// Where the offending value stands, when it could be found again.
+        pos: Option<Pos>,
         /// Why.
         source: PhotometryError,
     },
@@ -134,7 +136,7 @@ impl LoadError {
     pub fn pos(&self) -> Option<Pos> {
         match self {
             LoadError::Parse { pos, .. } => Some(*pos),
-            LoadError::Tilt { pos, .. } => *pos,
+            LoadError::Tilt { pos, .. } | LoadError::Photometry { pos, .. } => *pos,
             _ => None,
         }
     }
@@ -256,10 +258,27 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded, LoadError> {
 
 type Read = (Distribution, Vec<Warning>);
 
-fn photometry_err(display: &Path) -> impl Fn(PhotometryError) -> LoadError + '_ {
-    move |source| LoadError::Photometry {
-        file: display.to_path_buf(),
-        source,
+/// A conversion error with the place of the value it names, found by scanning the file
+/// again ([`super::value_pos`]): the intensity table is the file's last `table_len`
+/// numbers.
+fn photometry_err_in<'a>(
+    display: &'a Path,
+    bytes: &'a [u8],
+    table_len: usize,
+    comma_decimal: bool,
+) -> impl Fn(PhotometryError) -> LoadError + 'a {
+    move |source| {
+        let pos = match &source {
+            PhotometryError::Distribution(super::DistributionError::BadIntensity {
+                value, ..
+            }) => super::value_pos::locate_in_table(bytes, table_len, *value, comma_decimal),
+            _ => None,
+        };
+        LoadError::Photometry {
+            file: display.to_path_buf(),
+            pos,
+            source,
+        }
     }
 }
 
@@ -284,7 +303,9 @@ fn read_ies(
             data: Some(data.value),
         };
     }
-    let (d, w) = super::from_ies(&file).map_err(photometry_err(display))?;
+    let table_len = file.candela.iter().map(Vec::len).sum();
+    let (d, w) =
+        super::from_ies(&file).map_err(photometry_err_in(display, bytes, table_len, false))?;
     warnings.extend(w);
     Ok((d, warnings))
 }
@@ -292,7 +313,9 @@ fn read_ies(
 fn read_ldt(display: &Path, bytes: &[u8]) -> Result<Read, LoadError> {
     let parsed = ldt::parse(bytes).map_err(|e| LoadError::parse(display, e))?;
     let mut warnings = parsed.warnings;
-    let (d, w) = super::from_ldt(&parsed.value).map_err(photometry_err(display))?;
+    let table_len = parsed.value.intensities.iter().map(Vec::len).sum();
+    let (d, w) = super::from_ldt(&parsed.value)
+        .map_err(photometry_err_in(display, bytes, table_len, true))?;
     warnings.extend(w);
     Ok((d, warnings))
 }

@@ -54,6 +54,7 @@ pub mod transform;
 pub mod types_ab;
 pub mod units;
 pub mod validate;
+mod value_pos;
 
 pub use details::{PhotometricKind, SourceDetails, Tilt};
 pub use distribution::{Distribution, DistributionError, Symmetry};
