@@ -115,6 +115,7 @@ fn catalog_builds_pages_index_csv_and_an_errors_section() {
     assert_eq!(
         names,
         [
+            ".candela-manifest",
             "catalog.csv",
             "downlight-2.html",
             "downlight-2.json",
@@ -163,7 +164,7 @@ fn catalog_builds_pages_index_csv_and_an_errors_section() {
     assert!(lines[3].contains(",2000.0,"), "{}", lines[3]);
     let json: serde_json::Value = serde_json::from_slice(&files["wallwasher.json"]).unwrap();
     assert_eq!(json["candela_artifact"], "catalog_summary");
-    assert_eq!(json["max_cd"], 2000.0);
+    assert_eq!(json["max_intensity_cd"], 2000.0);
     assert_eq!(json["keywords"][1][1], "LED <3000 K>");
     let sheet = String::from_utf8(files["wallwasher.html"].clone()).unwrap();
     assert_eq!(
@@ -233,6 +234,7 @@ fn same_bytes_at_any_thread_count_and_a_rerun_rewrites_nothing() {
     assert_eq!(
         changed,
         [
+            ".candela-manifest",
             "catalog.csv",
             "index.html",
             "wallwasher.html",
@@ -320,7 +322,13 @@ fn pages_open_in_headless_chromium_without_console_errors() {
         if let Some(anchor) = h.strip_prefix('#') {
             assert!(dom.contains(&format!("id=\"{anchor}\"")), "anchor {h}");
         } else if !h.starts_with("data:") {
-            assert!(out.join(h).is_file(), "link {h} resolves");
+            // A page link may name an anchor on that page (`page.html#warnings`).
+            let (file, anchor) = h.split_once('#').unwrap_or((h, ""));
+            assert!(out.join(file).is_file(), "link {h} resolves");
+            if !anchor.is_empty() {
+                let target = std::fs::read_to_string(out.join(file)).unwrap();
+                assert!(target.contains(&format!("id=\"{anchor}\"")), "anchor {h}");
+            }
         }
     }
     let first = links.iter().find(|h| h.ends_with(".html")).unwrap();
@@ -396,8 +404,8 @@ fn the_corpus_catalog_has_a_row_per_file_and_the_same_bytes_at_1_and_2_threads()
     );
     assert_eq!(
         files.len(),
-        2 * 84 + 2,
-        "a page and a summary per file, index, CSV"
+        2 * 84 + 3,
+        "a page and a summary per file, index, CSV, manifest"
     );
     let index = String::from_utf8(files["index.html"].clone()).unwrap();
     assert_eq!(index.matches("<tr class=\"luminaire\">").count(), 84);

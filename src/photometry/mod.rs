@@ -41,6 +41,7 @@ pub mod flux;
 pub mod from_gonio;
 pub mod from_ies;
 pub mod from_ldt;
+mod gonio_checks;
 mod info;
 pub mod metrics;
 mod model;
@@ -52,6 +53,7 @@ pub mod transform;
 pub mod types_ab;
 pub mod units;
 pub mod validate;
+pub(crate) mod value_pos;
 
 pub use details::{PhotometricKind, SourceDetails, Tilt};
 pub use distribution::{Distribution, DistributionError, Symmetry};
