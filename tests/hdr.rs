@@ -52,18 +52,33 @@ pub fn radiance_bin() -> Result<(PathBuf, String), String> {
     Ok((bin, format!(".:{}", root.join("lib").display())))
 }
 
-/// The pixels checked and their analytic luminance, cd/m^2: rho I cos / (pi d^2) for the
-/// 1000 cd isotropic source 2 m over the floor of reflectance 0.5.
-fn analytic_pixels() -> Vec<(u32, u32, f64)> {
-    let cam = Camera {
+/// The camera of fixtures/render/isotropic_floor.toml.
+fn floor_camera() -> Camera {
+    Camera {
         position: DVec3::new(3.0, 0.5, 2.5),
         look_at: DVec3::new(3.0, 3.5, 0.0),
         up: DVec3::Z,
         fov_deg: 70.0,
         width: 240,
         height: 180,
-    };
-    let view = cam.view().unwrap();
+    }
+}
+
+/// Radiance's bin folder and RAYPATH, or `None` after printing why the test is skipped.
+fn radiance_or_skip() -> Option<(PathBuf, String)> {
+    match radiance_bin() {
+        Ok(b) => Some(b),
+        Err(why) => {
+            println!("SKIPPED: Radiance is not available: {why}");
+            None
+        }
+    }
+}
+
+/// The pixels checked and their analytic luminance, cd/m^2: rho I cos / (pi d^2) for the
+/// 1000 cd isotropic source 2 m over the floor of reflectance 0.5.
+fn analytic_pixels() -> Vec<(u32, u32, f64)> {
+    let view = floor_camera().view().unwrap();
     let src = DVec3::new(3.0, 3.0, 2.0);
     [
         (120u32, 90u32),
@@ -138,12 +153,8 @@ fn hdr_header_states_radiance_units_and_cd_option_keeps_the_old_format() {
 
 #[test]
 fn pvalue_reads_the_analytic_luminance_from_the_hdr() {
-    let (bin, raypath) = match radiance_bin() {
-        Ok(b) => b,
-        Err(why) => {
-            println!("SKIPPED: Radiance is not available: {why}");
-            return;
-        }
+    let Some((bin, raypath)) = radiance_or_skip() else {
+        return;
     };
     let dir = util::test_dir("hdr_pvalue");
     let hdr = render(&dir, "floor.hdr", &[]);
@@ -184,12 +195,8 @@ fn pvalue_reads_the_analytic_luminance_from_the_hdr() {
 /// picture, sends each pixel's ray where candela's camera looked.
 #[test]
 fn vwrays_reads_the_camera_from_the_hdr_view_line() {
-    let (bin, raypath) = match radiance_bin() {
-        Ok(b) => b,
-        Err(why) => {
-            println!("SKIPPED: Radiance is not available: {why}");
-            return;
-        }
+    let Some((bin, raypath)) = radiance_or_skip() else {
+        return;
     };
     let dir = util::test_dir("hdr_view");
     let hdr = render(&dir, "floor.hdr", &[]);
@@ -205,16 +212,7 @@ fn vwrays_reads_the_camera_from_the_hdr_view_line() {
         .map(|t| t.parse().unwrap())
         .collect();
     assert_eq!(rays.len(), 240 * 180 * 6, "one ray per pixel");
-    let view = Camera {
-        position: DVec3::new(3.0, 0.5, 2.5),
-        look_at: DVec3::new(3.0, 3.5, 0.0),
-        up: DVec3::Z,
-        fov_deg: 70.0,
-        width: 240,
-        height: 180,
-    }
-    .view()
-    .unwrap();
+    let view = floor_camera().view().unwrap();
     for (x, y) in [(0u32, 0u32), (120, 90), (239, 0), (30, 150), (239, 179)] {
         let k = 6 * (y * 240 + x) as usize;
         let origin = DVec3::new(rays[k], rays[k + 1], rays[k + 2]);
