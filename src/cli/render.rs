@@ -39,6 +39,10 @@ pub struct Args {
     /// The hierarchical solver's link tolerance (default 1e-3; see `solve --tolerance`).
     #[arg(long, value_name = "X")]
     pub tolerance: Option<f64>,
+    /// The direct stage's relative error per patch (0, the default: the conserving stage,
+    /// every luminaire's flux on the patches to about 1e-6; e.g. 1e-2 for the budgeted one).
+    #[arg(long, value_name = "X")]
+    pub direct_tolerance: Option<f64>,
     /// The view to render (a `[[view]]` name; default the first).
     #[arg(long, value_name = "NAME")]
     pub view: Option<String>,
@@ -114,6 +118,7 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
             stop: args.stop.clone(),
             solver: args.solver.clone(),
             tolerance: args.tolerance,
+            direct_tolerance: args.direct_tolerance,
             every: args.every,
             view: args.view.clone(),
             ..Flags::default()

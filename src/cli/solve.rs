@@ -48,6 +48,10 @@ pub struct Args {
     /// room's mean irradiance (default 1e-3; smaller is closer to the dense matrix, slower).
     #[arg(long, value_name = "X")]
     pub tolerance: Option<f64>,
+    /// The direct stage's relative error per patch (0, the default: the conserving stage,
+    /// every luminaire's flux on the patches to about 1e-6; e.g. 1e-2 for the budgeted one).
+    #[arg(long, value_name = "X")]
+    pub direct_tolerance: Option<f64>,
     /// Write the stage dumps into this folder.
     #[arg(long)]
     pub dump: Option<PathBuf>,
@@ -87,6 +91,7 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
             stop: args.stop.clone(),
             solver: args.solver.clone(),
             tolerance: args.tolerance,
+            direct_tolerance: args.direct_tolerance,
             grid: args.grid.clone(),
             ..Flags::default()
         },

@@ -227,7 +227,9 @@ fn solve_gated(
     dump.mesh(&mesh);
     progress(&format!("direct light on {} patches", mesh.patches.len()));
     let geom = t.time("geometry", || stages::geometry(&mesh, points, scene));
-    let direct = t.time("direct", || stages::direct(&geom, &luminaires));
+    let direct = t.time("direct", || {
+        stages::direct(&geom, &luminaires, settings.direct_tolerance)
+    });
     dump.direct(&mesh, &direct);
 
     let (hist_t, err_t) = thresholds(&settings.stop);

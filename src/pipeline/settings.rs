@@ -20,6 +20,10 @@ use crate::scene::{Scene, View};
 /// the energy rule with a safety budget, [`DEFAULT_RULE`].
 pub const DEFAULT_RENDER_STOP: &str = "histogram:1%,error:1%";
 
+/// The direct stage's default relative error per patch (`--direct-tolerance`); 0 is the
+/// conserving stage.
+pub const DEFAULT_DIRECT_TOLERANCE: f64 = 0.0;
+
 /// The solver names, as `--help`, the README, the scene file and every message spell them.
 pub const SOLVER_NAMES: &str = "auto, cg, hierarchical, progressive";
 
@@ -41,6 +45,8 @@ pub struct Flags {
     pub solver: Option<String>,
     /// `--tolerance X`.
     pub tolerance: Option<f64>,
+    /// `--direct-tolerance X` (0: the conserving direct stage).
+    pub direct_tolerance: Option<f64>,
     /// `--every K` (render).
     pub every: Option<usize>,
     /// `--threads N`; 0 means all cores, as no flag does.
@@ -62,6 +68,9 @@ pub struct Settings {
     pub solver: Solver,
     /// The hierarchical solver's link tolerance.
     pub tolerance: f64,
+    /// The direct stage's relative error per patch; 0 asks for the conserving stage
+    /// (every luminaire's flux on the patches to about 1e-6).
+    pub direct_tolerance: f64,
     /// Histogram checkpoint period, iterations (>= 1).
     pub every: usize,
     /// Worker threads; 0 = all cores.
@@ -177,6 +186,16 @@ impl Settings {
                 ));
             }
         };
+        let direct_tolerance = match flags.direct_tolerance {
+            None => DEFAULT_DIRECT_TOLERANCE,
+            Some(x) if x.is_finite() && (0.0..1.0).contains(&x) => x,
+            Some(x) => {
+                return Err(SettingsError::flag(
+                    "--direct-tolerance",
+                    format!("{x}: expected a number from 0 (conserving) to below 1, e.g. 1e-2"),
+                ));
+            }
+        };
         let every = match flags.every {
             Some(0) => return Err(SettingsError::flag("--every", "must be at least 1")),
             Some(k) => k,
@@ -201,6 +220,7 @@ impl Settings {
             stop_text,
             solver,
             tolerance,
+            direct_tolerance,
             every,
             threads: flags.threads.unwrap_or(0),
             camera,

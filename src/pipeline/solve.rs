@@ -180,7 +180,9 @@ pub fn solve_with(req: &SolveRequest, progress: Progress) -> Result<SolveOutcome
         })?;
         let geom = stages::geometry(&mesh, &points, &scene);
         progress(&format!("direct light on {} patches", mesh.patches.len()));
-        let direct = t.time("direct", || stages::direct(&geom, &luminaires));
+        let direct = t.time("direct", || {
+            stages::direct(&geom, &luminaires, settings.direct_tolerance)
+        });
         (mesh, geom, direct)
     };
 

@@ -91,12 +91,16 @@ pub fn geometry(mesh: &Mesh, points: &[DVec3], scene: &Scene) -> Geometry {
     mesh_stage::enclosed(Geometry::new(mesh, points), scene)
 }
 
-/// The direct stage: illuminance per patch from the photometric data, each luminaire's
-/// flux conserved on every patch (`radiosity::direct`). The error-budgeted stage
-/// (`radiosity::direct_within`) is not the default: on the scenes measured so far it cast
-/// more shadow rays than this one for the same accuracy (README, "Error against run time").
-pub fn direct(geometry: &Geometry, luminaires: &[Luminaire]) -> Direct {
-    radiosity::direct(geometry, luminaires)
+/// The direct stage: illuminance per patch from the photometric data, to relative error
+/// `tolerance` per patch (`radiosity::direct_within`), or with each luminaire's flux
+/// conserved on every patch (`radiosity::direct`) when `tolerance` is 0 (README, "Error
+/// against run time").
+pub fn direct(geometry: &Geometry, luminaires: &[Luminaire], tolerance: f64) -> Direct {
+    if tolerance > 0.0 {
+        radiosity::direct_within(geometry, luminaires, tolerance)
+    } else {
+        radiosity::direct(geometry, luminaires)
+    }
 }
 
 /// The interreflection stage, with the render's histogram checkpoint when there is one.

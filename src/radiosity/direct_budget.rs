@@ -178,11 +178,7 @@ fn pairs_of(geom: &Geometry, i: usize, sources: &[Source]) -> Vec<Pair> {
             .bvh
             .as_ref()
             .is_some_and(|b| b.near_segment(src.lum.position, c, reach, &[i as u32]));
-        let law = if shadows {
-            PENUMBRA * src.size_m / near
-        } else {
-            LAW * (src.size_m / near).powi(2)
-        };
+        let law = LAW * (src.size_m / near).powi(2);
         let piece = PIECE * (w / PIECE_W).powi(2);
         let bound_lm = i_max * omega;
         out.push(Pair {
@@ -209,6 +205,9 @@ pub(super) struct Contribution {
     pub bound: f64,
     /// The error model's figure at the cheapest setting.
     pub cheap_err: f64,
+    /// An occluder can lie between: the penumbra's error is known only once its shadow
+    /// rays are cast, so the contribution always takes its share of the budget.
+    pub shadows: bool,
 }
 
 impl Contribution {
@@ -251,7 +250,14 @@ pub(super) fn allocate(items: &[Contribution], tol: f64) -> (Vec<Share>, f64) {
     let mut spent = skipped;
     let mut rest = order[first..].to_vec();
     // Cheap error per unit of √weight, ascending: the budget is handed out in that order.
-    let key = |k: usize| items[k].cheap_err / items[k].weight().sqrt();
+    // Contributions that may be shadowed come last: they always take their share.
+    let key = |k: usize| {
+        if items[k].shadows {
+            f64::INFINITY
+        } else {
+            items[k].cheap_err / items[k].weight().sqrt()
+        }
+    };
     rest.sort_by(|&a, &b| key(a).total_cmp(&key(b)).then(a.cmp(&b)));
     let mut left = (tol * total - skipped).max(0.0);
     let mut roots: f64 = rest.iter().map(|&k| items[k].weight().sqrt()).sum();
@@ -263,7 +269,7 @@ pub(super) fn allocate(items: &[Contribution], tol: f64) -> (Vec<Share>, f64) {
         } else {
             0.0
         };
-        if !shared && it.cheap_err <= fair {
+        if !shared && !it.shadows && it.cheap_err <= fair {
             // The cheap setting is good enough: it spends only its own error.
             left -= it.cheap_err;
             roots -= it.weight().sqrt();
@@ -292,6 +298,7 @@ fn gather(geom: &Geometry, i: usize, sources: &[Source], tol: f64) -> (Gathered,
             est: p.est_lm,
             bound: p.bound_lm,
             cheap_err: p.cheap_err_lm,
+            shadows: p.shadows,
         })
         .collect();
     let (shares, spent) = allocate(&items, tol);
@@ -330,30 +337,41 @@ struct Ctl {
     shadows: bool,
 }
 
+/// Whether any shadow ray of a pair found its sub-source visible, and any blocked.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct Seen {
+    pub lit: bool,
+    pub dark: bool,
+}
+
 /// Flux onto patch `i` from one luminaire to within `eps_lm` (model).
+///
+/// The point-source law and the pieces take the budget where no occluder can lie; where
+/// one can, they take half and the penumbra the other half, measured rather than
+/// modelled: the pair is first computed on the law's sub-source grid, and only when its
+/// shadow rays disagree (an edge crosses the patch as seen from some sub-source, or the
+/// opening's rim and the patch's centre see different things) is the grid halved, until
+/// two grids agree within that half (the later one is kept; its error is about their
+/// difference, as a penumbra's sampling error halves with the cell).
 fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out: &mut Gathered) {
     let weight = p.est_lm.max(0.05 * p.bound_lm);
     let r = if weight > 0.0 { eps_lm / weight } else { 1.0 };
+    let r_model = if p.shadows {
+        PENUMBRA_SHARE_REST * r
+    } else {
+        r
+    };
     // The relative budget split between the point-source law and the pieces as their
     // cheap errors are: a pair whose cheap error fits gets one sub-source and one piece.
     let sum = p.law + p.piece;
     let (r_law, r_piece) = if sum > 0.0 {
-        (r * p.law / sum, r * p.piece / sum)
+        (r_model * p.law / sum, r_model * p.piece / sum)
     } else {
-        (r, r)
+        (r_model, r_model)
     };
-    let cell = if p.shadows {
-        p.near_m * r_law / PENUMBRA
-    } else {
-        p.near_m * (r_law / LAW).sqrt()
-    };
-    let grid = src
-        .lum
-        .sub_source_grid(src.lum.grid_counts(FIVE_TIMES * cell));
+    let mut cell = p.near_m * (r_law / LAW).sqrt();
     let max_w = (PIECE_W * (r_piece / PIECE).sqrt()).clamp(1e-3, MAX_PIECE_W);
-    let shadows = p.shadows;
     let poly = &geom.polys[i];
-    let n = geom.normals[i];
     let pieces: Vec<Vec<DVec3>> = if poly.len() <= 4 {
         vec![poly.clone()]
     } else {
@@ -361,7 +379,76 @@ fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out
             .map(|k| vec![poly[0], poly[k], poly[k + 1]])
             .collect()
     };
-    for (s, share) in grid {
+    let mut counts = src.lum.grid_counts(FIVE_TIMES * cell);
+    let mut seen = Seen::default();
+    let mut flux = grid_flux(
+        geom, i, src, counts, max_w, eps_lm, p.shadows, &pieces, out, &mut seen,
+    );
+    if !p.shadows {
+        out.flux_lm += flux;
+        return;
+    }
+    if !(seen.lit && seen.dark) {
+        let skip = [i as u32];
+        let rim = rim_seen(
+            geom,
+            src,
+            geom.centroids[i],
+            geom.normals[i],
+            &skip,
+            &mut out.rays,
+        );
+        seen.lit |= rim.lit;
+        seen.dark |= rim.dark;
+    }
+    if seen.lit && seen.dark {
+        let eps_pen = (1.0 - PENUMBRA_SHARE_REST) * eps_lm;
+        // The grid the law asked for, as a cell size no larger than the opening.
+        cell = cell.min(src.size_m);
+        loop {
+            cell *= 0.5;
+            let next = src.lum.grid_counts(FIVE_TIMES * cell);
+            if next == counts {
+                break;
+            }
+            counts = next;
+            let mut s = Seen::default();
+            let finer = grid_flux(
+                geom, i, src, counts, max_w, eps_lm, true, &pieces, out, &mut s,
+            );
+            let diff = (finer - flux).abs();
+            flux = finer;
+            if diff <= eps_pen {
+                break;
+            }
+        }
+    }
+    out.flux_lm += flux;
+}
+
+/// Of a shadowed pair's budget, the share the point-source law and the pieces take; the
+/// penumbra's sub-source refinement has the rest.
+pub const PENUMBRA_SHARE_REST: f64 = 0.5;
+
+/// The pair's flux on the sub-source grid `counts`, lm (rays and samples counted in
+/// `out`, what its shadow rays saw in `seen`).
+#[allow(clippy::too_many_arguments)]
+fn grid_flux(
+    geom: &Geometry,
+    i: usize,
+    src: &Source,
+    counts: [usize; 3],
+    max_w: f64,
+    eps_lm: f64,
+    shadows: bool,
+    pieces: &[Vec<DVec3>],
+    out: &mut Gathered,
+    seen: &mut Seen,
+) -> f64 {
+    let n = geom.normals[i];
+    let poly = &geom.polys[i];
+    let mut g = Gathered::default();
+    for (s, share) in src.lum.sub_source_grid(counts) {
         if n.dot(s - poly[0]) <= 0.0 {
             continue;
         }
@@ -372,10 +459,47 @@ fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out
             eps_lm: eps_lm * share,
             shadows,
         };
-        for piece in &pieces {
-            piece_flux(geom, i, src, s, share, piece, ctl, out);
+        for piece in pieces {
+            piece_flux(geom, i, src, s, share, piece, ctl, &mut g, seen);
         }
     }
+    out.rays += g.rays;
+    out.samples += g.samples;
+    g.flux_lm
+}
+
+/// Shadow rays from the receiver at `c` (normal `n`, on patch `skip`) to the rim of the
+/// opening (the ends of its two axes): a penumbra there that the sub-source grid's rays
+/// may have stepped over.
+pub(super) fn rim_seen(
+    geom: &Geometry,
+    src: &Source,
+    c: DVec3,
+    n: DVec3,
+    skip: &[u32],
+    rays: &mut u64,
+) -> Seen {
+    let lum = src.lum;
+    let (l, w) = lum.opening_m;
+    let mut seen = Seen::default();
+    for v in [
+        DVec3::new(0.5 * l, 0.0, 0.0),
+        DVec3::new(-0.5 * l, 0.0, 0.0),
+        DVec3::new(0.0, 0.5 * w, 0.0),
+        DVec3::new(0.0, -0.5 * w, 0.0),
+    ] {
+        let s = lum.position + lum.rotation * v;
+        if n.dot(s - c) <= 0.0 {
+            continue;
+        }
+        *rays += 1;
+        if geom.blocked(s, c, skip) {
+            seen.dark = true;
+        } else {
+            seen.lit = true;
+        }
+    }
+    seen
 }
 
 /// Flux from the sub-source at `s` onto `piece` of patch `i`: exact solid angle times the
@@ -392,6 +516,7 @@ fn piece_flux(
     piece: &[DVec3],
     ctl: Ctl,
     out: &mut Gathered,
+    seen: &mut Seen,
 ) {
     let lum = src.lum;
     let size = diameter(piece);
@@ -414,7 +539,7 @@ fn piece_flux(
             ..ctl
         };
         for sub in quarters(piece) {
-            piece_flux(geom, i, src, s, share, &sub, next, out);
+            piece_flux(geom, i, src, s, share, &sub, next, out, seen);
         }
         return;
     }
@@ -425,6 +550,8 @@ fn piece_flux(
         mut lit,
         mut dark,
     } = sample_piece(geom, i, lum, s, piece, ctl.shadows, out);
+    seen.lit |= lit;
+    seen.dark |= dark;
     if wsum <= 0.0 || num_open <= 0.0 {
         return;
     }
@@ -437,6 +564,8 @@ fn piece_flux(
         let (l, d) = corners_lit_dark(geom, i, s, piece, out);
         lit |= l;
         dark |= d;
+        seen.lit |= l;
+        seen.dark |= d;
     }
     // At the last level a piece that carries budget is cut along its shadow edge when
     // its samples disagree or an occluder comes near its rays (the edge may run between
@@ -451,7 +580,7 @@ fn piece_flux(
                 ..ctl
             };
             for sub in quarters(piece) {
-                piece_flux(geom, i, src, s, share, &sub, next, out);
+                piece_flux(geom, i, src, s, share, &sub, next, out, seen);
             }
             return;
         }

@@ -7,7 +7,9 @@
 
 use glam::DVec3;
 
-use super::direct_budget::{Contribution, LAW, PENUMBRA, Share, Source, allocate};
+use super::direct_budget::{
+    Contribution, LAW, PENUMBRA_SHARE_REST, Share, Source, allocate, rim_seen,
+};
 use super::geometry::Geometry;
 use super::luminaire::FIVE_TIMES;
 
@@ -75,15 +77,12 @@ fn illuminance_within(
             .as_ref()
             .is_some_and(|b| b.near_segment(src.lum.position, p, src.radius_m, skip));
         let ratio = src.size_m / d.max(1e-9);
-        let law = if shadows {
-            PENUMBRA * ratio
-        } else {
-            LAW * ratio * ratio
-        };
+        let law = LAW * ratio * ratio;
         items.push(Contribution {
             est,
             bound,
             cheap_err: est.max(0.05 * bound) * law,
+            shadows,
         });
         near.push((l, d, shadows));
     }
@@ -104,36 +103,76 @@ fn illuminance_within(
         };
         let src = &sources[l];
         let r = eps / it.weight().max(1e-300);
-        let cell = if shadows {
-            d * r / PENUMBRA
-        } else {
-            d * (r / LAW).sqrt()
-        };
-        for (s, share) in src
-            .lum
-            .sub_source_grid(src.lum.grid_counts(FIVE_TIMES * cell))
-        {
-            let to_src = s - p;
-            let d2 = to_src.length_squared();
-            if d2 <= 0.0 {
-                continue;
-            }
-            let cos = n.dot(to_src) / d2.sqrt();
-            if cos <= 0.0 {
-                continue;
-            }
-            let i_cd = src.lum.intensity_toward_cd(-to_src) * share;
-            if i_cd <= 0.0 {
-                continue;
-            }
-            if shadows {
-                rays += 1;
-                if geom.blocked(s, p, skip) {
-                    continue;
+        let r_law = if shadows { PENUMBRA_SHARE_REST * r } else { r };
+        let mut cell = d * (r_law / LAW).sqrt();
+        let mut counts = src.lum.grid_counts(FIVE_TIMES * cell);
+        let (mut got, mut seen) = from_grid(geom, src, counts, p, n, shadows, skip, &mut rays);
+        if shadows && !(seen.0 && seen.1) {
+            let rim = rim_seen(geom, src, p, n, skip, &mut rays);
+            seen = (seen.0 || rim.lit, seen.1 || rim.dark);
+        }
+        // Where the grid's shadow rays disagree, the penumbra's error is measured: the
+        // grid is halved until two agree within the rest of the budget.
+        if seen.0 && seen.1 {
+            let eps_pen = (1.0 - PENUMBRA_SHARE_REST) * eps;
+            cell = cell.min(src.size_m);
+            loop {
+                cell *= 0.5;
+                let next = src.lum.grid_counts(FIVE_TIMES * cell);
+                if next == counts {
+                    break;
+                }
+                counts = next;
+                let (finer, _) = from_grid(geom, src, counts, p, n, true, skip, &mut rays);
+                let diff = (finer - got).abs();
+                got = finer;
+                if diff <= eps_pen {
+                    break;
                 }
             }
-            e += i_cd * cos / d2;
         }
+        e += got;
     }
     (e, rays)
+}
+
+/// Illuminance, lx, at `p` from one luminaire's sub-source grid `counts`, and whether its
+/// shadow rays found any sub-source (lit, blocked).
+#[allow(clippy::too_many_arguments)]
+fn from_grid(
+    geom: &Geometry,
+    src: &Source,
+    counts: [usize; 3],
+    p: DVec3,
+    n: DVec3,
+    shadows: bool,
+    skip: &[u32],
+    rays: &mut u64,
+) -> (f64, (bool, bool)) {
+    let (mut e, mut lit, mut dark) = (0.0, false, false);
+    for (s, share) in src.lum.sub_source_grid(counts) {
+        let to_src = s - p;
+        let d2 = to_src.length_squared();
+        if d2 <= 0.0 {
+            continue;
+        }
+        let cos = n.dot(to_src) / d2.sqrt();
+        if cos <= 0.0 {
+            continue;
+        }
+        let i_cd = src.lum.intensity_toward_cd(-to_src) * share;
+        if i_cd <= 0.0 {
+            continue;
+        }
+        if shadows {
+            *rays += 1;
+            if geom.blocked(s, p, skip) {
+                dark = true;
+                continue;
+            }
+            lit = true;
+        }
+        e += i_cd * cos / d2;
+    }
+    (e, (lit, dark))
 }
