@@ -114,8 +114,10 @@ fn budgeted_direct_stays_within_its_budget_of_the_conserving_stage() {
     // The stated error covers the gap in the total.
     let gap = (d.incident_lm - exact.incident_lm).abs();
     assert!(gap <= d.error_lm, "gap {gap} > stated {}", d.error_lm);
-    // Not asserted: on this small room the budget is not cheaper than the conserving stage
-    // (its penumbra rule asks for fine grids wherever a block may shadow), see the report.
+    // Penumbrae are measured where the coarse grid's shadow rays disagree, not modelled
+    // wherever a block may shadow: fewer shadow rays than the conserving stage even on
+    // this small four-luminaire room (1.15 M against 1.57 M when measured).
+    assert!(d.rays < exact.rays, "{} rays >= {}", d.rays, exact.rays);
 }
 
 #[test]

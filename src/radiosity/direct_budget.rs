@@ -21,9 +21,16 @@
 //!   piece splits fine enough for it (half of it each).
 //! * **Shadow rays only where an occluder can lie** between the opening and the patch
 //!   (the occluder BVH tested against the capsule around the segment between them), and
-//!   shadow edges refined only while the edge's piece carries more than [`EDGE_SHARE`] of
-//!   the pair's budget; the exact edge cut of the conserving stage is kept for the pieces
-//!   still above it at the last level.
+//!   **penumbrae measured, not modelled.** Such a pair always takes its share of the
+//!   budget (half for the law and the pieces, half for the penumbra). It is computed on
+//!   the law's sub-source grid first; only when its shadow rays disagree (some sub-source
+//!   sees an edge across the patch, or the opening's rim and the patch's centre see
+//!   different things) is the grid halved, until two grids agree within the penumbra's
+//!   half. Shadow edges across the patch are refined while the edge's piece carries more
+//!   than [`EDGE_SHARE`] of the pair's budget; the exact edge cut of the conserving stage
+//!   is kept for the pieces still above it at the last level. (A model, `0.6 c/d` of the
+//!   pair wherever an occluder may shadow, asked for 64 sub-sources on most shadowed
+//!   pairs and made this stage dearer than the conserving one.)
 //!
 //! The patch fluxes then add up to the emitted flux only to within the budget; the
 //! estimate of how far ([`super::Direct::error_lm`], the sum of the budgets spent) is what
@@ -46,12 +53,6 @@ pub const SKIP_SHARE: f64 = 0.25;
 /// Point-source law: relative error `LAW (S / d)²` for an opening of size S at d (1 % at
 /// five times, as the five-times rule says; exact on the axis of a uniform disc).
 pub const LAW: f64 = 0.25;
-/// Penumbrae: where an occluder can lie between them, a sub-source cell of size c at d
-/// from the receiver moves a shadow edge by up to about c/d of the pair's flux, so the
-/// relative error is taken as `PENUMBRA c / d` (linear, not the law's square). Calibrated
-/// on the one case measured: a point source's hard shadow stood for a 0.5 m disc's
-/// penumbra 3.2 m away (c/d = 0.156) and lost 9 % of a floor patch at a table's edge.
-pub const PENUMBRA: f64 = 0.6;
 /// Intensity variation: a piece `PIECE_W` rad wide errs by about [`PIECE`]...
 pub const PIECE_W: f64 = 0.5;
 /// ...relative to its flux, and by the square of its width below that.
