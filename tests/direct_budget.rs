@@ -116,7 +116,7 @@ fn budgeted_direct_stays_within_its_budget_of_the_conserving_stage() {
     assert!(gap <= d.error_lm, "gap {gap} > stated {}", d.error_lm);
     // Penumbrae are measured where the coarse grid's shadow rays disagree, not modelled
     // wherever a block may shadow: fewer shadow rays than the conserving stage even on
-    // this small four-luminaire room (1.15 M against 1.57 M when measured).
+    // this small four-luminaire room (0.84 M against 1.57 M when measured).
     assert!(d.rays < exact.rays, "{} rays >= {}", d.rays, exact.rays);
 }
 

@@ -440,7 +440,7 @@ fn piece_flux(
 }
 
 /// Bisection steps locating a shadow edge along a piece's side (2^-20 of the side).
-const EDGE_STEPS: u32 = 20;
+pub(super) const EDGE_STEPS: u32 = 20;
 
 /// The lit part of `piece` as seen from `s`, when one straight shadow edge crosses it:
 /// the corners' visibility says which two sides the edge crosses, bisection finds where,
@@ -452,6 +452,19 @@ pub(super) fn lit_part(
     i: usize,
     s: DVec3,
     piece: &[DVec3],
+    rays: &mut u64,
+) -> Option<Vec<DVec3>> {
+    lit_part_to(geom, i, s, piece, EDGE_STEPS, rays)
+}
+
+/// [`lit_part`] with `steps` bisection steps per side: the edge is placed to 2^-steps of
+/// the side, and the lit part's flux to about that share of the piece's.
+pub(super) fn lit_part_to(
+    geom: &Geometry,
+    i: usize,
+    s: DVec3,
+    piece: &[DVec3],
+    steps: u32,
     rays: &mut u64,
 ) -> Option<Vec<DVec3>> {
     let skip = [i as u32];
@@ -477,7 +490,7 @@ pub(super) fn lit_part(
         if vis[e] != vis[(e + 1) % k] {
             // Bisect for the change, keeping `lo` on a's side.
             let (mut lo, mut hi) = (0.0, 1.0);
-            for _ in 0..EDGE_STEPS {
+            for _ in 0..steps {
                 let mid = 0.5 * (lo + hi);
                 if open(a + (b - a) * mid) == vis[e] {
                     lo = mid;

@@ -41,8 +41,8 @@ use rayon::prelude::*;
 
 use super::bound::IntensityBound;
 use super::direct::{
-    Direct, Gathered, MAX_DEPTH, PieceSamples, SHADOW_LEVELS, corners_lit_dark, lit_part,
-    near_occluder, quarters, sample_piece, solid_angle,
+    Direct, EDGE_STEPS, Gathered, MAX_DEPTH, PieceSamples, SHADOW_LEVELS, corners_lit_dark,
+    lit_part_to, near_occluder, quarters, sample_piece, solid_angle,
 };
 use super::form_factor::diameter;
 use super::geometry::Geometry;
@@ -585,7 +585,9 @@ fn piece_flux(
             }
             return;
         }
-        if let Some(part) = lit_part(geom, i, s, piece, &mut out.rays) {
+        // The edge placed to a tenth of the budget the piece carries, not to 2^-20.
+        let steps = ((open_lm / (0.1 * ctl.eps_lm)).log2().ceil() as u32).clamp(4, EDGE_STEPS);
+        if let Some(part) = lit_part_to(geom, i, s, piece, steps, &mut out.rays) {
             if part.len() >= 3 {
                 out.flux_lm += share * solid_angle(s, &part).abs() * (num_open / wsum);
             }
