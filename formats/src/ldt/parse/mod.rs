@@ -17,6 +17,7 @@ use crate::text;
 mod checks;
 mod counts;
 mod reader;
+mod records;
 mod tail;
 #[cfg(test)]
 mod tests;
@@ -24,6 +25,7 @@ mod tests;
 use checks::*;
 use counts::*;
 use reader::*;
+use records::*;
 use tail::*;
 
 /// Room indices of the 10 direct ratios, in file order.
@@ -108,37 +110,7 @@ fn read_file(r: &mut Reader<'_>) -> Result<(LdtFile, u32), ParseError> {
             "the text starts with another byte order mark; ignored",
         ));
     }
-    let (ityp, ityp_pos) = r.int_line("Ityp, type indicator")?;
-    let Ok(ityp) = i32::try_from(ityp) else {
-        return Err(ParseError::new(
-            ityp_pos,
-            format!(
-                "line {} (Ityp, type indicator): {ityp} is out of range",
-                ityp_pos.line
-            ),
-        ));
-    };
-    if !(1..=3).contains(&ityp) {
-        r.warnings.push(Warning::at(
-            ityp_pos,
-            "ityp",
-            format!(
-                "Ityp is {ityp}; the specification has 1 (point, rotationally symmetric), \
-                 2 (linear) and 3 (point, other symmetry)"
-            ),
-        ));
-    }
-    let (isym, isym_pos) = r.int_line("Isym, symmetry indicator")?;
-    if !(0..=4).contains(&isym) {
-        return Err(ParseError::new(
-            isym_pos,
-            format!(
-                "line {} (Isym, symmetry indicator): {isym} is not a symmetry indicator (0-4)",
-                isym_pos.line
-            ),
-        ));
-    }
-    let isym = isym as i32;
+    let (ityp, isym) = type_and_symmetry(r)?;
     let (mc, mc_pos) = r.count_line("Mc, number of C-planes")?;
     let (dc_deg, dc_pos) = r.float_line("Dc, distance between C-planes")?;
     let (ng, ng_pos) = r.count_line("Ng, number of intensities per C-plane")?;
@@ -168,77 +140,7 @@ fn read_file(r: &mut Reader<'_>) -> Result<(LdtFile, u32), ParseError> {
         .float_line("conversion factor for luminous intensities")?
         .0;
     let tilt_deg = r.float_line("tilt of luminaire during measurement")?.0;
-    let (n_sets, n_pos) = r.int_line("n, number of standard lamp sets")?;
-    if n_sets < 0 {
-        return Err(ParseError::new(
-            n_pos,
-            format!(
-                "line {} (n, number of standard lamp sets): {n_sets} is negative \
-                 (absolute photometry is a negative number of lamps inside a set)",
-                n_pos.line
-            ),
-        ));
-    }
-    // Every line but the last ends with at least one byte.
-    let remaining_lines = r.text.len() - r.iter.offset() + 1;
-    // A count the rest of the file cannot hold even at one line per set is absurd; a count
-    // that is merely too large is caught line by line, with a message saying where.
-    if n_sets as u128 > remaining_lines as u128 {
-        return Err(ParseError::new(
-            n_pos,
-            format!(
-                "line {} (n, number of standard lamp sets): {n_sets} lamp sets need {} lines \
-                 but the rest of the file has room for at most {remaining_lines}",
-                n_pos.line,
-                n_sets as u128 * 6
-            ),
-        ));
-    }
-    let n_sets = n_sets as usize;
-    if n_sets == 0 {
-        r.warnings.push(Warning::at(
-            n_pos,
-            "no-lamp-sets",
-            "the file declares no lamp set (the specification asks for 1-20)",
-        ));
-    } else if n_sets > 20 {
-        r.warnings.push(Warning::at(
-            n_pos,
-            "many-lamp-sets",
-            format!("{n_sets} lamp sets; the specification allows at most 20"),
-        ));
-    }
-    let mut lamp_sets = Vec::with_capacity(n_sets);
-    for i in 1..=n_sets {
-        let (count, _) = r.int_line_owned(|| format!("lamp set {i}: number of lamps"))?;
-        let count = i32::try_from(count).map_err(|_| {
-            let p = r.last_pos();
-            ParseError::new(
-                p,
-                format!(
-                    "line {} (lamp set {i}: number of lamps): {count} is out of range",
-                    p.line
-                ),
-            )
-        })?;
-        let lamp_type = r.text_owned(|| format!("lamp set {i}: type of lamps"))?;
-        let flux_lm = r
-            .float_line_owned(|| format!("lamp set {i}: total luminous flux"))?
-            .0;
-        let color = r.text_owned(|| format!("lamp set {i}: colour appearance"))?;
-        let cri = r.text_owned(|| format!("lamp set {i}: colour rendering group"))?;
-        let watts = r
-            .float_line_owned(|| format!("lamp set {i}: wattage including ballast"))?
-            .0;
-        lamp_sets.push(LampSet {
-            count,
-            lamp_type,
-            flux_lm,
-            color,
-            cri,
-            watts,
-        });
-    }
+    let lamp_sets = lamp_sets(r)?;
 
     check_mc_symmetry(isym, mc, mc_pos)?;
     let mut tail = Tail::new(r.text, r.iter.offset(), r.line_no + 1);
@@ -258,61 +160,8 @@ fn read_file(r: &mut Reader<'_>) -> Result<(LdtFile, u32), ParseError> {
     let c_angles_deg = read_angles(r, &mut tail, mc, "C-angle", 360.0)?;
     let gamma_angles_deg = read_angles(r, &mut tail, ng, "gamma angle", 180.0)?;
 
-    let mut intensities = Vec::with_capacity(stored);
-    let mut negative: Option<Pos> = None;
-    for p in 0..stored {
-        let mut row = Vec::with_capacity(ng);
-        for g in 0..ng {
-            let v = r.tail_number(&mut tail, || {
-                format!(
-                    "the intensities of stored plane {} of {stored}, gamma index {} of {ng}",
-                    p + 1,
-                    g + 1
-                )
-            })?;
-            if v < 0.0 && negative.is_none() {
-                negative = Some(tail.last_pos());
-            }
-            row.push(v);
-        }
-        intensities.push(row);
-    }
-    if let Some(pos) = negative {
-        r.warnings.push(Warning::at(
-            pos,
-            "negative-intensity",
-            "negative luminous intensity (the first one here)",
-        ));
-    }
-
-    if let Some(pos) = tail.multi {
-        r.warnings.push(Warning::at(
-            pos,
-            "several-values-per-line",
-            "several numeric values on one line (the first such line here); read as a stream",
-        ));
-    }
-    if let Some(first) = tail.next_token() {
-        let mut extra = 1usize;
-        let mut numeric = first.number.is_some() || parse_number(first.text).is_ok();
-        while let Some(t) = tail.next_token() {
-            extra += 1;
-            numeric &= t.number.is_some() || parse_number(t.text).is_ok();
-        }
-        let counts = Counts { isym, mc, ng };
-        if numeric && let Some(e) = counts.mismatch(extra, mc_pos, ng_pos) {
-            return Err(e);
-        }
-        r.warnings.push(Warning::at(
-            tail.pos_of(&first),
-            "trailing-data",
-            format!(
-                "{extra} value(s) after the last intensity, starting with '{}'; ignored \
-                 (if they are numbers, check that Mc, Ng and Isym match the data)",
-                shorten(first.text)
-            ),
-        ));
-    }
+    let intensities = intensity_table(r, &mut tail, stored, ng)?;
+    after_the_table(r, &mut tail, Counts { isym, mc, ng }, mc_pos, ng_pos)?;
 
     let file = LdtFile {
         company,
