@@ -107,7 +107,89 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
     let lines = text::lines(src);
     let mut log = GonioLog::default();
 
-    // Metadata: the leading blank and `#` lines.
+    let body = metadata(&lines, &mut log, &mut warnings)?;
+    if body == lines.len() {
+        let last = lines.len().max(1) as u32;
+        return Err(ParseError::new(
+            Pos::new(last, 1),
+            "no header row: expected a line like 'c_deg,gamma_deg,lux' after the metadata",
+        ));
+    }
+    let base = lines[body].0;
+    let line_base = body as u32;
+    // The line of a CSV record from its byte offset. (csv's own line count lags by one
+    // after a CRLF, so it is not used.) The offset may point at the end of the previous
+    // line; skip line-end bytes first.
+    let line_at = |pos: Option<&csv::Position>| -> (u32, &str) {
+        let mut at = base + pos.map_or(0, |p| p.byte() as usize);
+        let b = src.as_bytes();
+        while at < b.len() && (b[at] == b'\r' || b[at] == b'\n') {
+            at += 1;
+        }
+        let idx = lines
+            .partition_point(|&(off, _)| off <= at)
+            .saturating_sub(1);
+        (idx as u32 + 1, lines.get(idx).map_or("", |&(_, l)| l))
+    };
+
+    let mut rdr = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .from_reader(&src.as_bytes()[base..]);
+    let mut records = rdr.records();
+
+    // Header row.
+    let header = match records.next() {
+        Some(Ok(r)) => r,
+        Some(Err(e)) => return Err(csv_error(&e, line_base)),
+        None => unreachable_header(line_base)?,
+    };
+    let (header_line, header_raw) = line_at(header.position());
+    let slots = column_slots(&header, header_line, header_raw)?;
+    let cols = Columns {
+        slots,
+        width: header.len(),
+        header_line,
+        default_distance: log.distance_m.is_some(),
+    };
+    let mut negative_lux: Option<(Pos, usize)> = None;
+    for rec in records {
+        let rec = rec.map_err(|e| csv_error(&e, line_base))?;
+        let (line_no, raw) = line_at(rec.position());
+        if let Some(r) = reading(&rec, line_no, raw, &cols, &mut negative_lux)? {
+            log.readings.push(r);
+        }
+    }
+    if log.readings.is_empty() {
+        return Err(ParseError::new(
+            Pos::new(header_line + 1, 1),
+            "the log has a header row but no readings",
+        ));
+    }
+    if let Some((pos, n)) = negative_lux {
+        warnings.push(Warning::at(
+            pos,
+            "negative-lux",
+            format!(
+                "{n} negative illuminance reading(s), the first here (meter zero offset?): kept \
+                 in the log as read; as intensities they are used as 0"
+            ),
+        ));
+    }
+    Ok(Parsed {
+        value: log,
+        warnings,
+    })
+}
+
+/// The leading blank and `#` lines: known keys into `log`, others kept as they are.
+/// Returns the index of the first line after them (the header row's), `lines.len()` if none.
+fn metadata(
+    lines: &[(usize, &str)],
+    log: &mut GonioLog,
+    warnings: &mut Vec<Warning>,
+) -> Result<usize, ParseError> {
     let mut seen: Vec<(&str, u32)> = Vec::new();
     let mut body = lines.len();
     for (i, &(_, line)) in lines.iter().enumerate() {
@@ -156,44 +238,16 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
                 .push((key.to_string(), value.to_string())),
         }
     }
-    if body == lines.len() {
-        let last = lines.len().max(1) as u32;
-        return Err(ParseError::new(
-            Pos::new(last, 1),
-            "no header row: expected a line like 'c_deg,gamma_deg,lux' after the metadata",
-        ));
-    }
-    let base = lines[body].0;
-    let line_base = body as u32;
-    // The line of a CSV record from its byte offset. (csv's own line count lags by one
-    // after a CRLF, so it is not used.) The offset may point at the end of the previous
-    // line; skip line-end bytes first.
-    let line_at = |pos: Option<&csv::Position>| -> (u32, &str) {
-        let mut at = base + pos.map_or(0, |p| p.byte() as usize);
-        let b = src.as_bytes();
-        while at < b.len() && (b[at] == b'\r' || b[at] == b'\n') {
-            at += 1;
-        }
-        let idx = lines
-            .partition_point(|&(off, _)| off <= at)
-            .saturating_sub(1);
-        (idx as u32 + 1, lines.get(idx).map_or("", |&(_, l)| l))
-    };
+    Ok(body)
+}
 
-    let mut rdr = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(true)
-        .trim(csv::Trim::All)
-        .from_reader(&src.as_bytes()[base..]);
-    let mut records = rdr.records();
-
-    // Header row.
-    let header = match records.next() {
-        Some(Ok(r)) => r,
-        Some(Err(e)) => return Err(csv_error(&e, line_base)),
-        None => unreachable_header(line_base)?,
-    };
-    let (header_line, header_raw) = line_at(header.position());
+/// Which field holds each of [`COLUMNS`]; unknown, doubled and missing required columns
+/// are refused at the header row.
+fn column_slots(
+    header: &csv::StringRecord,
+    header_line: u32,
+    header_raw: &str,
+) -> Result<[Option<usize>; 6], ParseError> {
     let mut slots: [Option<usize>; 6] = [None; 6];
     for (i, name) in header.iter().enumerate() {
         let pos = Pos::new(header_line, field_column(header_raw, i));
@@ -232,136 +286,136 @@ pub fn parse(bytes: &[u8]) -> Result<Parsed<GonioLog>, ParseError> {
             ),
         ));
     }
-    let width = header.len();
+    Ok(slots)
+}
 
-    let mut negative_lux: Option<(Pos, usize)> = None;
-    for rec in records {
-        let rec = rec.map_err(|e| csv_error(&e, line_base))?;
-        let (line_no, raw) = line_at(rec.position());
-        if let Some(i) = rec.iter().position(|f| f.contains(['\r', '\n'])) {
+/// What every reading is read against: the header row's columns.
+struct Columns {
+    slots: [Option<usize>; 6],
+    width: usize,
+    header_line: u32,
+    /// A `# distance_m:` line was given, so a reading may leave its distance out.
+    default_distance: bool,
+}
+
+/// One CSV record after the header: `None` for a blank or comment line, else its reading,
+/// each field checked at its column; negative lux are counted (kept, warned about once).
+fn reading(
+    rec: &csv::StringRecord,
+    line_no: u32,
+    raw: &str,
+    cols: &Columns,
+    negative_lux: &mut Option<(Pos, usize)>,
+) -> Result<Option<Reading>, ParseError> {
+    let Columns {
+        slots,
+        width,
+        header_line,
+        default_distance,
+    } = *cols;
+    if let Some(i) = rec.iter().position(|f| f.contains(['\r', '\n'])) {
+        return Err(ParseError::new(
+            Pos::new(line_no, field_column(raw, i)),
+            "a quoted field runs over a line end; a reading is one line",
+        ));
+    }
+    if rec.len() == 1 && rec[0].is_empty() {
+        return Ok(None); // a blank line
+    }
+    if rec[0].starts_with('#') {
+        // A comment; but a known key here would be silently ignored, so refuse it.
+        let body = raw.trim_start().trim_start_matches('#');
+        if let Some((key, _)) = body.split_once(':')
+            && KEYS.contains(&key.trim())
+        {
             return Err(ParseError::new(
-                Pos::new(line_no, field_column(raw, i)),
-                "a quoted field runs over a line end; a reading is one line",
-            ));
-        }
-        if rec.len() == 1 && rec[0].is_empty() {
-            continue; // a blank line
-        }
-        if rec[0].starts_with('#') {
-            // A comment; but a known key here would be silently ignored, so refuse it.
-            let body = raw.trim_start().trim_start_matches('#');
-            if let Some((key, _)) = body.split_once(':')
-                && KEYS.contains(&key.trim())
-            {
-                return Err(ParseError::new(
-                    Pos::new(line_no, column_of(raw, key.trim())),
-                    format!(
-                        "metadata '{}' after the header row (line {header_line}); \
-                         metadata lines come before it",
-                        key.trim()
-                    ),
-                ));
-            }
-            continue;
-        }
-        if rec.len() != width {
-            let col = if rec.len() > width {
-                field_column(raw, width)
-            } else {
-                raw.chars().count() as u32 + 1
-            };
-            return Err(ParseError::new(
-                Pos::new(line_no, col),
+                Pos::new(line_no, column_of(raw, key.trim())),
                 format!(
-                    "{} fields, but the header row (line {header_line}) has {width}",
-                    rec.len()
+                    "metadata '{}' after the header row (line {header_line}); \
+                     metadata lines come before it",
+                    key.trim()
                 ),
             ));
         }
-        let cell = |k: usize| slots[k].map(|i| (&rec[i], Pos::new(line_no, field_column(raw, i))));
-        let required = |k: usize| -> Result<(f64, Pos), ParseError> {
-            let (s, pos) = cell(k).expect("required column present");
-            if s.is_empty() {
-                return Err(ParseError::new(pos, format!("{} is empty", COLUMNS[k])));
-            }
-            Ok((finite(s, pos, COLUMNS[k])?, pos))
-        };
-        let optional = |k: usize| -> Result<Option<(f64, Pos)>, ParseError> {
-            match cell(k) {
-                Some((s, pos)) if !s.is_empty() => Ok(Some((finite(s, pos, COLUMNS[k])?, pos))),
-                _ => Ok(None),
-            }
-        };
-        let (c_deg, c_pos) = required(0)?;
-        in_range(c_deg, 0.0, 360.0, c_pos, "c_deg")?;
-        let (gamma_deg, g_pos) = required(1)?;
-        in_range(gamma_deg, 0.0, 180.0, g_pos, "gamma_deg")?;
-        let (lux, lux_pos) = required(2)?;
-        if lux < 0.0 {
-            let n = negative_lux.map_or(0, |(_, n)| n);
-            negative_lux = Some((negative_lux.map_or(lux_pos, |(p, _)| p), n + 1));
-        }
-        let distance_m = match optional(3)? {
-            Some((d, pos)) if d <= 0.0 => {
-                return Err(ParseError::new(
-                    pos,
-                    format!("distance_m must be positive, found {d}"),
-                ));
-            }
-            Some((d, _)) => Some(d),
-            None => None,
-        };
-        if distance_m.is_none() && log.distance_m.is_none() {
-            let pos = cell(3).map_or(Pos::new(line_no, 1), |(_, p)| p);
-            return Err(ParseError::new(
-                pos,
-                "no distance for this reading: give a '# distance_m:' line or a distance_m value",
-            ));
-        }
-        let incidence_deg = match optional(4)? {
-            Some((a, pos)) if a.abs() >= 90.0 => {
-                return Err(ParseError::new(
-                    pos,
-                    format!("incidence_deg must be between -90 and 90 (exclusive), found {a}"),
-                ));
-            }
-            Some((a, _)) => Some(a),
-            None => None,
-        };
-        let timestamp = cell(5)
-            .map(|(s, _)| s)
-            .filter(|s| !s.is_empty())
-            .map(str::to_string);
-        log.readings.push(Reading {
-            c_deg,
-            gamma_deg,
-            lux,
-            distance_m,
-            incidence_deg,
-            timestamp,
-            line: line_no,
-        });
+        return Ok(None);
     }
-    if log.readings.is_empty() {
+    if rec.len() != width {
+        let col = if rec.len() > width {
+            field_column(raw, width)
+        } else {
+            raw.chars().count() as u32 + 1
+        };
         return Err(ParseError::new(
-            Pos::new(header_line + 1, 1),
-            "the log has a header row but no readings",
-        ));
-    }
-    if let Some((pos, n)) = negative_lux {
-        warnings.push(Warning::at(
-            pos,
-            "negative-lux",
+            Pos::new(line_no, col),
             format!(
-                "{n} negative illuminance reading(s), the first here (meter zero offset?): kept \
-                 in the log as read; as intensities they are used as 0"
+                "{} fields, but the header row (line {header_line}) has {width}",
+                rec.len()
             ),
         ));
     }
-    Ok(Parsed {
-        value: log,
-        warnings,
-    })
+    let cell = |k: usize| slots[k].map(|i| (&rec[i], Pos::new(line_no, field_column(raw, i))));
+    let required = |k: usize| -> Result<(f64, Pos), ParseError> {
+        let (s, pos) = cell(k).expect("required column present");
+        if s.is_empty() {
+            return Err(ParseError::new(pos, format!("{} is empty", COLUMNS[k])));
+        }
+        Ok((finite(s, pos, COLUMNS[k])?, pos))
+    };
+    let optional = |k: usize| -> Result<Option<(f64, Pos)>, ParseError> {
+        match cell(k) {
+            Some((s, pos)) if !s.is_empty() => Ok(Some((finite(s, pos, COLUMNS[k])?, pos))),
+            _ => Ok(None),
+        }
+    };
+    let (c_deg, c_pos) = required(0)?;
+    in_range(c_deg, 0.0, 360.0, c_pos, "c_deg")?;
+    let (gamma_deg, g_pos) = required(1)?;
+    in_range(gamma_deg, 0.0, 180.0, g_pos, "gamma_deg")?;
+    let (lux, lux_pos) = required(2)?;
+    if lux < 0.0 {
+        let n = negative_lux.map_or(0, |(_, n)| n);
+        *negative_lux = Some((negative_lux.map_or(lux_pos, |(p, _)| p), n + 1));
+    }
+    let distance_m = match optional(3)? {
+        Some((d, pos)) if d <= 0.0 => {
+            return Err(ParseError::new(
+                pos,
+                format!("distance_m must be positive, found {d}"),
+            ));
+        }
+        Some((d, _)) => Some(d),
+        None => None,
+    };
+    if distance_m.is_none() && !default_distance {
+        let pos = cell(3).map_or(Pos::new(line_no, 1), |(_, p)| p);
+        return Err(ParseError::new(
+            pos,
+            "no distance for this reading: give a '# distance_m:' line or a distance_m value",
+        ));
+    }
+    let incidence_deg = match optional(4)? {
+        Some((a, pos)) if a.abs() >= 90.0 => {
+            return Err(ParseError::new(
+                pos,
+                format!("incidence_deg must be between -90 and 90 (exclusive), found {a}"),
+            ));
+        }
+        Some((a, _)) => Some(a),
+        None => None,
+    };
+    let timestamp = cell(5)
+        .map(|(s, _)| s)
+        .filter(|s| !s.is_empty())
+        .map(str::to_string);
+    Ok(Some(Reading {
+        c_deg,
+        gamma_deg,
+        lux,
+        distance_m,
+        incidence_deg,
+        timestamp,
+        line: line_no,
+    }))
 }
 
 fn unreachable_header(line_base: u32) -> Result<csv::StringRecord, ParseError> {
