@@ -497,12 +497,10 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
     let mut warnings = Vec::new();
     let cd = intensities(input, &mut warnings)?;
     let tol = opt.angle_tolerance_deg.max(0.0);
-    // C modulo 360, with values just below 360 counted as 0.
-    let c_of = |c: f64| {
-        let c = c.rem_euclid(360.0);
-        if 360.0 - c <= tol { 0.0 } else { c }
-    };
-    let cs = clusters(input.readings.iter().map(|r| c_of(r.c_deg)).collect(), tol);
+    let cs = clusters(
+        input.readings.iter().map(|r| c_mod(r.c_deg, tol)).collect(),
+        tol,
+    );
     let gs: Vec<f64> = clusters(
         input
             .readings
@@ -515,10 +513,81 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
     .map(|g| g.clamp(0.0, 180.0))
     .collect();
     super::gonio_checks::enough_gamma_angles(&gs, input.readings[0].line)?;
-    // Average repeated readings.
-    let mut cells: BTreeMap<(usize, usize), Vec<(f64, u32)>> = BTreeMap::new();
-    for (r, &v) in input.readings.iter().zip(&cd) {
-        let key = (nearest(&cs, c_of(r.c_deg)), nearest(&gs, r.gamma_deg));
+    let (cells, mut grid, repeats) = average_repeats(input, &cd, &cs, &gs, tol);
+    warnings.extend(repeats_warning(&repeats));
+    let peak = grid.iter().flatten().flatten().cloned().fold(0.0, f64::max);
+    warnings.extend(super::gonio_checks::pole_agreement(
+        &pole_readings(&cs, &gs, &grid, &cells),
+        peak,
+        opt.symmetry_tolerance,
+    ));
+    warnings.extend(outlier_warnings(&grid, peak, &cells, &cs, &gs));
+    let filled = fill_gaps(&mut grid, &cs, &gs);
+    warnings.extend(gap_warning(&filled, cs.len() * gs.len()));
+    let rows: Vec<Vec<f64>> = grid
+        .into_iter()
+        .map(|row| row.into_iter().map(|v| v.unwrap_or(0.0)).collect())
+        .collect();
+    let (symmetry, (c_out, rows_out, deviation, paired)) = symmetry_of(opt, &cs, &rows, peak)?;
+    if opt.symmetry.is_some() {
+        warnings.extend(super::gonio_checks::forced_symmetry(
+            symmetry,
+            deviation,
+            peak,
+            opt.symmetry_tolerance,
+        ));
+    }
+    if opt.symmetry.is_none() && !paired && cs.len() > 1 && symmetry != Symmetry::None {
+        warnings.push(Warning::file(
+            "symmetry-assumed",
+            format!(
+                "the planes measured (C{}) cover only part of the circle; symmetry {} is \
+                 assumed, not checked",
+                list(&cs),
+                symmetry.name()
+            ),
+        ));
+    }
+    let info = luminaire_info(&input.header);
+    let distribution = Distribution::new(c_out, gs, rows_out.concat(), symmetry, info)?;
+    let flux_lm = super::flux::luminous_flux_lm(&distribution);
+    let lor = input
+        .header
+        .lamp_flux_lm
+        .filter(|f| *f > 0.0 && f.is_finite())
+        .map(|f| flux_lm / f);
+    Ok(GonioConversion {
+        distribution,
+        symmetry_detected: opt.symmetry.is_none(),
+        symmetry_deviation_cd: deviation,
+        repeats,
+        filled_points: filled.len(),
+        flux_lm,
+        lor,
+        warnings,
+    })
+}
+
+/// C modulo 360, with values just below 360 counted as 0.
+fn c_mod(c: f64, tol: f64) -> f64 {
+    let c = c.rem_euclid(360.0);
+    if 360.0 - c <= tol { 0.0 } else { c }
+}
+
+/// Readings (with their lines) per (C, gamma) cell.
+type Cells = BTreeMap<(usize, usize), Vec<(f64, u32)>>;
+
+/// Each reading into its nearest (C, gamma) cell; repeated cells are averaged and recorded.
+fn average_repeats(
+    input: &GonioInput,
+    cd: &[f64],
+    cs: &[f64],
+    gs: &[f64],
+    tol: f64,
+) -> (Cells, Vec<Vec<Option<f64>>>, Vec<RepeatedReading>) {
+    let mut cells: Cells = BTreeMap::new();
+    for (r, &v) in input.readings.iter().zip(cd) {
+        let key = (nearest(cs, c_mod(r.c_deg, tol)), nearest(gs, r.gamma_deg));
         cells.entry(key).or_default().push((v, r.line));
     }
     let mut grid: Vec<Vec<Option<f64>>> = vec![vec![None; gs.len()]; cs.len()];
@@ -539,6 +608,11 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
             });
         }
     }
+    (cells, grid, repeats)
+}
+
+/// One warning for the repeated angles, at the one whose readings spread most.
+fn repeats_warning(repeats: &[RepeatedReading]) -> Option<Warning> {
     if let Some(worst) = repeats
         .iter()
         .max_by(|a, b| a.spread_cd.total_cmp(&b.spread_cd))
@@ -548,7 +622,7 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
         } else {
             0.0
         };
-        warnings.push(Warning::at(
+        return Some(Warning::at(
             Pos::new(worst.lines[0], 1),
             "repeated",
             format!(
@@ -563,13 +637,19 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
             ),
         ));
     }
-    let peak = grid.iter().flatten().flatten().cloned().fold(0.0, f64::max);
-    warnings.extend(super::gonio_checks::pole_agreement(
-        &pole_readings(&cs, &gs, &grid, &cells),
-        peak,
-        opt.symmetry_tolerance,
-    ));
-    for (i, j, e) in find_outliers(&grid, peak) {
+    None
+}
+
+/// A warning per reading that lies outside the range of its neighbours.
+fn outlier_warnings(
+    grid: &[Vec<Option<f64>>],
+    peak: f64,
+    cells: &Cells,
+    cs: &[f64],
+    gs: &[f64],
+) -> Vec<Warning> {
+    let mut warnings = Vec::new();
+    for (i, j, e) in find_outliers(grid, peak) {
         let line = cells[&(i, j)][0].1;
         warnings.push(Warning::at(
             Pos::new(line, 1),
@@ -584,49 +664,64 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
             ),
         ));
     }
-    // Fill unmeasured points: along gamma, else along C (cyclic).
-    let measured = grid.clone();
+    warnings
+}
+
+/// Fill unmeasured points: along gamma, else along C (cyclic). Returns the points filled.
+fn fill_gaps(grid: &mut [Vec<Option<f64>>], cs: &[f64], gs: &[f64]) -> Vec<(f64, f64)> {
+    let measured = grid.to_vec();
     let mut filled = Vec::new();
     for i in 0..cs.len() {
         for j in 0..gs.len() {
             if measured[i][j].is_some() {
                 continue;
             }
-            let value = fill_1d(&gs, &measured[i], j, None).or_else(|| {
+            let value = fill_1d(gs, &measured[i], j, None).or_else(|| {
                 let column: Vec<Option<f64>> = measured.iter().map(|row| row[j]).collect();
-                fill_1d(&cs, &column, i, Some(360.0))
+                fill_1d(cs, &column, i, Some(360.0))
             });
             grid[i][j] = value;
             filled.push((cs[i], gs[j]));
         }
     }
+    filled
+}
+
+/// One warning naming how many grid points were filled, and the first.
+fn gap_warning(filled: &[(f64, f64)], points: usize) -> Option<Warning> {
     if !filled.is_empty() {
-        warnings.push(Warning::file(
+        return Some(Warning::file(
             "gap",
             format!(
                 "{} of {} grid points were not measured and were filled by linear \
                  interpolation (along gamma, else along C); first at C{} gamma {}",
                 filled.len(),
-                cs.len() * gs.len(),
+                points,
                 crate::util::fixed(filled[0].0, 2),
                 crate::util::fixed(filled[0].1, 2)
             ),
         ));
     }
-    let rows: Vec<Vec<f64>> = grid
-        .into_iter()
-        .map(|row| row.into_iter().map(|v| v.unwrap_or(0.0)).collect())
-        .collect();
-    // Symmetry.
-    let (symmetry, (c_out, rows_out, deviation, paired)) = match opt.symmetry {
+    None
+}
+
+/// The forced symmetry (refused when the planes measured do not cover its range), else the
+/// first that folds the planes within the tolerance, else none.
+fn symmetry_of(
+    opt: &GonioOptions,
+    cs: &[f64],
+    rows: &[Vec<f64>],
+    peak: f64,
+) -> Result<(Symmetry, Folded), GonioError> {
+    Ok(match opt.symmetry {
         Some(s) => {
-            let folded = fold(s, &cs, &rows).ok_or_else(|| {
+            let folded = fold(s, cs, rows).ok_or_else(|| {
                 let (lo, hi) = s.stored_range_deg();
                 GonioError::Symmetry {
                     symmetry: s,
                     lo,
                     hi,
-                    measured: list(&cs),
+                    measured: list(cs),
                 }
             })?;
             (s, folded)
@@ -641,36 +736,20 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
             ];
             let found = candidates
                 .iter()
-                .find_map(|&s| fold(s, &cs, &rows).filter(|f| f.2 <= limit).map(|f| (s, f)));
+                .find_map(|&s| fold(s, cs, rows).filter(|f| f.2 <= limit).map(|f| (s, f)));
             match found {
                 Some(x) => x,
                 None => (
                     Symmetry::None,
-                    fold(Symmetry::None, &cs, &rows).expect("no symmetry always folds"),
+                    fold(Symmetry::None, cs, rows).expect("no symmetry always folds"),
                 ),
             }
         }
-    };
-    if opt.symmetry.is_some() {
-        warnings.extend(super::gonio_checks::forced_symmetry(
-            symmetry,
-            deviation,
-            peak,
-            opt.symmetry_tolerance,
-        ));
-    }
-    if opt.symmetry.is_none() && !paired && cs.len() > 1 && symmetry != Symmetry::None {
-        warnings.push(Warning::file(
-            "symmetry-assumed",
-            format!(
-                "the planes measured (C{}) cover only part of the circle; symmetry {} is \
-                 assumed, not checked",
-                list(&cs),
-                symmetry.name()
-            ),
-        ));
-    }
-    let h = &input.header;
+    })
+}
+
+/// What the log's header says about the luminaire: name, maker, lamp flux, opening.
+fn luminaire_info(h: &LogHeader) -> LuminaireInfo {
     let (l, w, ht) = (h.luminous_length_m, h.luminous_width_m, h.luminous_height_m);
     let luminous_shape = if ht > 0.0 {
         LuminousShape::Box {
@@ -695,20 +774,5 @@ pub fn from_gonio(input: &GonioInput, opt: &GonioOptions) -> Result<GonioConvers
         format: "gonio".into(),
         version: "1".into(),
     };
-    let distribution = Distribution::new(c_out, gs, rows_out.concat(), symmetry, info)?;
-    let flux_lm = super::flux::luminous_flux_lm(&distribution);
-    let lor = h
-        .lamp_flux_lm
-        .filter(|f| *f > 0.0 && f.is_finite())
-        .map(|f| flux_lm / f);
-    Ok(GonioConversion {
-        distribution,
-        symmetry_detected: opt.symmetry.is_none(),
-        symmetry_deviation_cd: deviation,
-        repeats,
-        filled_points: filled.len(),
-        flux_lm,
-        lor,
-        warnings,
-    })
+    info
 }
