@@ -41,3 +41,25 @@ fn a_negative_solver_tolerance_is_judged_as_a_value() {
         assert!(!png.exists(), "{cmd}: nothing is written");
     }
 }
+
+/// The same for the direct stage's tolerance, in both commands.
+#[test]
+fn a_negative_direct_tolerance_is_judged_as_a_value() {
+    let scene = fixture("scenes/empty-box.toml");
+    let dir = crate::util::test_dir("findings_negative_direct_tolerance");
+    let png = dir.join("x.png");
+    for cmd in ["solve", "render"] {
+        let mut args = vec![cmd, scene.to_str().unwrap(), "--direct-tolerance", "-1"];
+        if cmd == "render" {
+            args.extend(["-o", png.to_str().unwrap()]);
+        }
+        let o = candela(&args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{cmd}: {err}");
+        assert!(
+            err.contains("--direct-tolerance: -1: expected a number from 0"),
+            "{cmd}: {err}"
+        );
+        assert!(!png.exists(), "{cmd}: nothing is written");
+    }
+}

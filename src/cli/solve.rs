@@ -50,7 +50,7 @@ pub struct Args {
     pub tolerance: Option<f64>,
     /// The direct stage's relative error per patch (0, the default: the conserving stage,
     /// every luminaire's flux on the patches to about 1e-6; e.g. 1e-2 for the budgeted one).
-    #[arg(long, value_name = "X")]
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
     pub direct_tolerance: Option<f64>,
     /// Write the stage dumps into this folder.
     #[arg(long)]

@@ -31,10 +31,10 @@ pub fn load_scene(
     warnings: &mut Vec<RunWarning>,
 ) -> Result<Scene, PipelineError> {
     let (scene, scene_warnings, files) = crate::scene::load(path)?;
-    warnings.extend(scene_warnings.into_iter().map(|message| RunWarning {
-        file: None,
-        pos: None,
-        message,
+    warnings.extend(scene_warnings.into_iter().map(|w| RunWarning {
+        file: Some(w.file),
+        pos: w.pos,
+        message: w.message,
     }));
     files_read.extend(files);
     Ok(scene)

@@ -78,6 +78,28 @@ pub fn pos_of(text: &str, offset: usize) -> Pos {
     Pos { line, column }
 }
 
+/// A scene that loads but is odd (an object outside the room, a material library that
+/// cannot be read): which file, where, and what. `Display` gives the GNU form.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneWarning {
+    /// The scene or OBJ file it is about.
+    pub file: PathBuf,
+    /// Where in it, when a value is to blame.
+    pub pos: Option<Pos>,
+    /// What is odd.
+    pub message: String,
+}
+
+impl fmt::Display for SceneWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:", self.file.display())?;
+        if let Some(p) = self.pos {
+            write!(f, "{}:{}:", p.line, p.column)?;
+        }
+        write!(f, " warning: {}", self.message)
+    }
+}
+
 /// Turns spans of one text into positioned errors.
 pub(crate) struct Ctx<'a> {
     pub text: &'a str,
@@ -89,15 +111,13 @@ impl Ctx<'_> {
     pub fn err(&self, span: Range<usize>, message: impl Into<String>) -> SceneError {
         SceneError::at(self.file, pos_of(self.text, span.start), message)
     }
-    /// A warning string at the start of `span`, in the same GNU form.
-    pub fn warn(&self, span: Range<usize>, message: impl fmt::Display) -> String {
-        let p = pos_of(self.text, span.start);
-        format!(
-            "{}:{}:{}: warning: {message}",
-            self.file.display(),
-            p.line,
-            p.column
-        )
+    /// A warning at the start of `span`.
+    pub fn warn(&self, span: Range<usize>, message: impl fmt::Display) -> SceneWarning {
+        SceneWarning {
+            file: self.file.to_path_buf(),
+            pos: Some(pos_of(self.text, span.start)),
+            message: message.to_string(),
+        }
     }
 }
 

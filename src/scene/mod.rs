@@ -27,7 +27,7 @@ use std::path::{Path, PathBuf};
 
 use glam::{DMat3, DVec3};
 
-pub use error::{Pos, SceneError, pos_of};
+pub use error::{Pos, SceneError, SceneWarning, pos_of};
 
 /// The largest picture side, in pixels, a view may ask for (the renderer's limit too): a
 /// 16384 x 16384 frame already takes 3 GB of buffers.
@@ -529,9 +529,9 @@ pub struct SolveSettings {
     pub solver_pos: Option<Pos>,
 }
 
-/// What [`load`] returns: the scene, warnings (`file:line:column: warning: ...`) and every
+/// What [`load`] returns: the scene, its warnings (typed; `Display` is the GNU form) and every
 /// file read (the scene, OBJ and MTL files), for `--depfile`.
-pub type Loaded = (Scene, Vec<String>, Vec<PathBuf>);
+pub type Loaded = (Scene, Vec<SceneWarning>, Vec<PathBuf>);
 
 /// Read and check a scene file. Relative paths inside it are resolved against its folder.
 pub fn load(path: &Path) -> Result<Loaded, SceneError> {

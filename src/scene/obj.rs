@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 
 use glam::DVec3;
 
-use super::error::{Pos, SceneError};
+use super::error::{Pos, SceneError, SceneWarning};
 use super::{ObjFace, ObjMaterial, ObjModel};
 
 /// An in-memory reader that remembers how far the consumer got.
@@ -59,7 +59,7 @@ impl Tracked<'_> {
 pub fn load(
     path: &Path,
     uses_kd: bool,
-    warnings: &mut Vec<String>,
+    warnings: &mut Vec<SceneWarning>,
     files: &mut Vec<PathBuf>,
 ) -> Result<ObjModel, SceneError> {
     let text = std::fs::read_to_string(path)
@@ -120,11 +120,14 @@ pub fn load(
     for (p, t) in &mtls {
         match t {
             Ok(_) => files.push(p.clone()),
-            Err(e) => warnings.push(format!(
-                "{}: warning: material library {} cannot be read ({e}); its faces use the object's reflectance",
-                path.display(),
-                p.display()
-            )),
+            Err(e) => warnings.push(SceneWarning {
+                file: path.to_path_buf(),
+                pos: None,
+                message: format!(
+                    "material library {} cannot be read ({e}); its faces use the object's reflectance",
+                    p.display()
+                ),
+            }),
         }
     }
     let materials: Vec<ObjMaterial> = match materials {
@@ -174,10 +177,11 @@ pub fn load(
         }
     }
     if faces.is_empty() {
-        warnings.push(format!(
-            "{}: warning: the OBJ file has no faces",
-            path.display()
-        ));
+        warnings.push(SceneWarning {
+            file: path.to_path_buf(),
+            pos: None,
+            message: "the OBJ file has no faces".into(),
+        });
     }
     if uses_kd {
         for (i, m) in materials.iter().enumerate() {

@@ -91,7 +91,7 @@ pub(super) fn object(
     o: &Spanned<raw::RawObject>,
     base: &Path,
     taken: &mut BTreeSet<String>,
-    warnings: &mut Vec<String>,
+    warnings: &mut Vec<super::SceneWarning>,
     files: &mut Vec<PathBuf>,
 ) -> Result<Object, SceneError> {
     let span = o.span();

@@ -114,9 +114,13 @@ fn oddities_are_warnings() {
     )
     .unwrap();
     assert_eq!(w.len(), 2, "{w:?}");
-    assert!(w[0].starts_with("s.toml:8:12: warning: luminaire"), "{w:?}");
+    // Typed: file, position and message apart; Display is the GNU form.
+    assert_eq!((w[0].pos.unwrap().line, w[0].pos.unwrap().column), (8, 12));
+    assert_eq!(w[0].file, Path::new("s.toml"));
+    assert!(w[0].message.starts_with("luminaire"), "{w:?}");
     assert!(
-        w[1].starts_with("s.toml:3:1: warning: object 'table' reaches outside the room"),
+        w[1].to_string()
+            .starts_with("s.toml:3:1: warning: object 'table' reaches outside the room"),
         "{w:?}"
     );
 }
