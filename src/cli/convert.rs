@@ -130,7 +130,7 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
 }
 
 /// The output text of a distribution as IES, LDT or JSON, and what the format could not
-/// hold. Radiance writes two files and goes through [`write_rad`] instead.
+/// hold. Radiance writes two files and goes through `write_rad` instead.
 pub fn render(
     d: &crate::photometry::Distribution,
     target: Target,

@@ -2,7 +2,7 @@
 //!
 //! Rounding follows the printed tables: UGR to one decimal with "<10" below 10 (the UGR
 //! scale starts at 10; Relux prints "<10.0"), luminance in whole cd/m^2, CU in whole
-//! percent, zonal lumens to one decimal. Every number goes through [`fixed`], so the
+//! percent, zonal lumens to one decimal. Every number goes through `fixed`, so the
 //! bytes do not depend on the platform.
 
 use std::fmt::Write;

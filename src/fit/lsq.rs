@@ -9,7 +9,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::basis::legendre_values;
 
-/// The design matrix A[i][k] = P_k(x_i), one row per sample.
+/// The design matrix `A[i][k] = P_k(x_i)`, one row per sample.
 pub fn design_matrix(x: &[f64], degree: usize) -> DMatrix<f64> {
     let mut a = DMatrix::zeros(x.len(), degree + 1);
     let mut row = Vec::with_capacity(degree + 1);

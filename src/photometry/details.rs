@@ -53,7 +53,7 @@ pub struct OriginalGrid {
     pub cd_per_value: f64,
 }
 
-/// TILT data (LM-63 TILT=INCLUDE or TILT=<file>): the factor by which every intensity is
+/// TILT data (LM-63 `TILT=INCLUDE` or `TILT=<file>`): the factor by which every intensity is
 /// multiplied when the lamp is tilted by an angle from its measured position. The
 /// distribution itself is stored untilted; a scene applies the factor at the angle its
 /// `rotation_deg` tilts the luminaire's nadir from straight down.

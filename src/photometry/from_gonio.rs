@@ -25,7 +25,7 @@
 //! photometric distance rule: closer, the luminaire is not a point and inverse-square
 //! fails), nadir or zenith readings that differ between C-planes, and a forced symmetry
 //! whose mirror planes disagree beyond the detection tolerance
-//! ([`super::gonio_checks`]). A log with fewer than two gamma angles is an error.
+//! (`gonio_checks`). A log with fewer than two gamma angles is an error.
 
 use std::collections::BTreeMap;
 

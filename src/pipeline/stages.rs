@@ -1,6 +1,6 @@
 //! The stage functions that [`super::solve()`] and [`super::render()`] compose: load
 //! luminaires -> mesh -> direct -> interreflect (with the checkpoint hook) -> grids; the
-//! render stage's own pieces live in [`super::render`].
+//! render stage's own pieces live in `pipeline::render`.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

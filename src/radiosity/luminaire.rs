@@ -139,7 +139,7 @@ impl Luminaire {
     }
 
     /// Cells per axis (length, width, height) for receivers `distance_m` away: cells no
-    /// larger than `distance_m / FIVE_TIMES`, at most [`MAX_SPLIT`] per axis and
+    /// larger than `distance_m / FIVE_TIMES`, at most `MAX_SPLIT` per axis and
     /// [`MAX_SUB_SOURCES`] in all (the cells then grow alike on every axis until they
     /// fit). An axis of zero size gets one cell.
     pub fn grid_counts(&self, distance_m: f64) -> [usize; 3] {
