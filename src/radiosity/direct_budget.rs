@@ -370,7 +370,7 @@ fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out
     } else {
         (r_model, r_model)
     };
-    let mut cell = p.near_m * (r_law / LAW).sqrt();
+    let cell = p.near_m * (r_law / LAW).sqrt();
     let max_w = (PIECE_W * (r_piece / PIECE).sqrt()).clamp(1e-3, MAX_PIECE_W);
     let poly = &geom.polys[i];
     let pieces: Vec<Vec<DVec3>> = if poly.len() <= 4 {
@@ -380,7 +380,7 @@ fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out
             .map(|k| vec![poly[0], poly[k], poly[k + 1]])
             .collect()
     };
-    let mut counts = src.lum.grid_counts(FIVE_TIMES * cell);
+    let counts = src.lum.grid_counts(FIVE_TIMES * cell);
     let mut seen = Seen::default();
     let mut flux = grid_flux(
         geom, i, src, counts, max_w, eps_lm, p.shadows, &pieces, out, &mut seen,
@@ -404,27 +404,43 @@ fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out
     }
     if seen.lit && seen.dark {
         let eps_pen = (1.0 - PENUMBRA_SHARE_REST) * eps_lm;
-        // The grid the law asked for, as a cell size no larger than the opening.
-        cell = cell.min(src.size_m);
-        loop {
-            cell *= 0.5;
-            let next = src.lum.grid_counts(FIVE_TIMES * cell);
-            if next == counts {
-                break;
-            }
-            counts = next;
+        flux = refine_penumbra(src, cell, counts, flux, eps_pen, |counts| {
             let mut s = Seen::default();
-            let finer = grid_flux(
+            grid_flux(
                 geom, i, src, counts, max_w, eps_lm, true, &pieces, out, &mut s,
-            );
-            let diff = (finer - flux).abs();
-            flux = finer;
-            if diff <= eps_pen {
-                break;
-            }
-        }
+            )
+        });
     }
     out.flux_lm += flux;
+}
+
+/// Where a pair's shadow rays disagree, its penumbra's error is measured: from the grid the
+/// law asked for (`cell`, no larger than the opening), the sub-source grid is halved until
+/// two successive answers of `at` agree within `eps` or the grid stops growing. Returns the
+/// finest answer; `got` is the answer on `counts`.
+pub(super) fn refine_penumbra(
+    src: &Source,
+    cell: f64,
+    mut counts: [usize; 3],
+    mut got: f64,
+    eps: f64,
+    mut at: impl FnMut([usize; 3]) -> f64,
+) -> f64 {
+    let mut cell = cell.min(src.size_m);
+    loop {
+        cell *= 0.5;
+        let next = src.lum.grid_counts(FIVE_TIMES * cell);
+        if next == counts {
+            return got;
+        }
+        counts = next;
+        let finer = at(counts);
+        let diff = (finer - got).abs();
+        got = finer;
+        if diff <= eps {
+            return got;
+        }
+    }
 }
 
 /// Of a shadowed pair's budget, the share the point-source law and the pieces take; the

@@ -8,7 +8,7 @@
 use glam::DVec3;
 
 use super::direct_budget::{
-    Contribution, LAW, PENUMBRA_SHARE_REST, Share, Source, allocate, rim_seen,
+    Contribution, LAW, PENUMBRA_SHARE_REST, Share, Source, allocate, refine_penumbra, rim_seen,
 };
 use super::geometry::Geometry;
 use super::luminaire::FIVE_TIMES;
@@ -104,8 +104,8 @@ fn illuminance_within(
         let src = &sources[l];
         let r = eps / it.weight().max(1e-300);
         let r_law = if shadows { PENUMBRA_SHARE_REST * r } else { r };
-        let mut cell = d * (r_law / LAW).sqrt();
-        let mut counts = src.lum.grid_counts(FIVE_TIMES * cell);
+        let cell = d * (r_law / LAW).sqrt();
+        let counts = src.lum.grid_counts(FIVE_TIMES * cell);
         let (mut got, mut seen) = from_grid(geom, src, counts, p, n, shadows, skip, &mut rays);
         if shadows && !(seen.0 && seen.1) {
             let rim = rim_seen(geom, src, p, n, skip, &mut rays);
@@ -115,21 +115,9 @@ fn illuminance_within(
         // grid is halved until two agree within the rest of the budget.
         if seen.0 && seen.1 {
             let eps_pen = (1.0 - PENUMBRA_SHARE_REST) * eps;
-            cell = cell.min(src.size_m);
-            loop {
-                cell *= 0.5;
-                let next = src.lum.grid_counts(FIVE_TIMES * cell);
-                if next == counts {
-                    break;
-                }
-                counts = next;
-                let (finer, _) = from_grid(geom, src, counts, p, n, true, skip, &mut rays);
-                let diff = (finer - got).abs();
-                got = finer;
-                if diff <= eps_pen {
-                    break;
-                }
-            }
+            got = refine_penumbra(src, cell, counts, got, eps_pen, |counts| {
+                from_grid(geom, src, counts, p, n, true, skip, &mut rays).0
+            });
         }
         e += got;
     }
