@@ -20,46 +20,40 @@ fn a_negative_diff_tolerance_is_judged_as_a_value() {
     );
 }
 
-#[test]
-fn a_negative_solver_tolerance_is_judged_as_a_value() {
+/// `solve` and `render` with `FLAG -1`: exit 2 with the flag's own message, nothing written.
+fn negative_value_is_judged(flag: &str, message: &str, dir_name: &str) {
     let scene = fixture("scenes/empty-box.toml");
-    let dir = crate::util::test_dir("findings_negative_tolerance");
+    let dir = crate::util::test_dir(dir_name);
     let png = dir.join("x.png");
     for cmd in ["solve", "render"] {
-        let mut args = vec![cmd, scene.to_str().unwrap(), "--tolerance", "-1"];
+        let mut args = vec![cmd, scene.to_str().unwrap(), flag, "-1"];
         if cmd == "render" {
             args.extend(["-o", png.to_str().unwrap()]);
         }
         let o = candela(&args);
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{cmd}: {err}");
-        assert!(
-            err.contains("--tolerance: -1: expected a finite number >= 0"),
-            "{cmd}: {err}"
-        );
+        assert!(err.contains(message), "{cmd}: {err}");
         assert!(!err.contains("unexpected argument"), "{cmd}: {err}");
         assert!(!png.exists(), "{cmd}: nothing is written");
     }
 }
 
-/// The same for the direct stage's tolerance, in both commands.
+#[test]
+fn a_negative_solver_tolerance_is_judged_as_a_value() {
+    negative_value_is_judged(
+        "--tolerance",
+        "--tolerance: -1: expected a finite number >= 0",
+        "findings_negative_tolerance",
+    );
+}
+
+/// The same for the direct stage's tolerance.
 #[test]
 fn a_negative_direct_tolerance_is_judged_as_a_value() {
-    let scene = fixture("scenes/empty-box.toml");
-    let dir = crate::util::test_dir("findings_negative_direct_tolerance");
-    let png = dir.join("x.png");
-    for cmd in ["solve", "render"] {
-        let mut args = vec![cmd, scene.to_str().unwrap(), "--direct-tolerance", "-1"];
-        if cmd == "render" {
-            args.extend(["-o", png.to_str().unwrap()]);
-        }
-        let o = candela(&args);
-        let err = stderr(&o);
-        assert_eq!(o.status.code(), Some(2), "{cmd}: {err}");
-        assert!(
-            err.contains("--direct-tolerance: -1: expected a number from 0"),
-            "{cmd}: {err}"
-        );
-        assert!(!png.exists(), "{cmd}: nothing is written");
-    }
+    negative_value_is_judged(
+        "--direct-tolerance",
+        "--direct-tolerance: -1: expected a number from 0",
+        "findings_negative_direct_tolerance",
+    );
 }
