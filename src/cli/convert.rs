@@ -117,15 +117,30 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
             format!("{target:?}").to_lowercase()
         )));
     }
-    for w in &warnings {
+    write_text(
+        &args.output,
+        args.depfile.as_deref(),
+        &text,
+        &warnings,
+        &loaded,
+        ctx,
+    )
+}
+
+/// Print the warnings against the input's name, then write `text` (and the depfile):
+/// the last step of `convert` and `transform`.
+pub fn write_text(
+    output: &std::path::Path,
+    depfile: Option<&std::path::Path>,
+    text: &str,
+    warnings: &[candela_formats::Warning],
+    loaded: &crate::input::Loaded,
+    ctx: &Ctx,
+) -> Result<ExitCode, CliError> {
+    for w in warnings {
         ctx.warn(&format_warning(&loaded.display, w));
     }
-    super::write_with_depfile(
-        &args.output,
-        text.as_bytes(),
-        args.depfile.as_deref(),
-        &loaded.files_read,
-    )?;
+    super::write_with_depfile(output, text.as_bytes(), depfile, &loaded.files_read)?;
     Ok(ExitCode::SUCCESS)
 }
 

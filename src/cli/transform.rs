@@ -13,7 +13,7 @@ use std::process::ExitCode;
 use clap::{Arg, ArgAction, ArgMatches, Command, value_parser};
 
 use super::convert::Target;
-use super::load::{format_warning, load};
+use super::load::load;
 use super::{CliError, Ctx};
 use crate::photometry::Symmetry;
 use crate::photometry::transform::{
@@ -369,14 +369,12 @@ pub fn run(args: &Args, ctx: &Ctx) -> Result<ExitCode, CliError> {
     }
     let (text, mut warnings) = super::convert::render(&d, target, &args.ies_version);
     warnings.splice(0..0, loaded.warnings.iter().cloned());
-    for w in &warnings {
-        ctx.warn(&format_warning(&loaded.display, w));
-    }
-    super::write_with_depfile(
+    super::convert::write_text(
         &args.output,
-        text.as_bytes(),
         args.depfile.as_deref(),
-        &loaded.files_read,
-    )?;
-    Ok(ExitCode::SUCCESS)
+        &text,
+        &warnings,
+        &loaded,
+        ctx,
+    )
 }
