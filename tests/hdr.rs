@@ -8,7 +8,6 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 use std::process::Command;
 
-use candela::render::Camera;
 use glam::DVec3;
 
 use crate::util;
@@ -52,18 +51,6 @@ pub fn radiance_bin() -> Result<(PathBuf, String), String> {
     Ok((bin, format!(".:{}", root.join("lib").display())))
 }
 
-/// The camera of fixtures/render/isotropic_floor.toml.
-fn floor_camera() -> Camera {
-    Camera {
-        position: DVec3::new(3.0, 0.5, 2.5),
-        look_at: DVec3::new(3.0, 3.5, 0.0),
-        up: DVec3::Z,
-        fov_deg: 70.0,
-        width: 240,
-        height: 180,
-    }
-}
-
 /// Radiance's bin folder and RAYPATH, or `None` after printing why the test is skipped.
 fn radiance_or_skip() -> Option<(PathBuf, String)> {
     match radiance_bin() {
@@ -78,25 +65,17 @@ fn radiance_or_skip() -> Option<(PathBuf, String)> {
 /// The pixels checked and their analytic luminance, cd/m^2: rho I cos / (pi d^2) for the
 /// 1000 cd isotropic source 2 m over the floor of reflectance 0.5.
 fn analytic_pixels() -> Vec<(u32, u32, f64)> {
-    let view = floor_camera().view().unwrap();
+    let view = crate::render::floor_camera().view().unwrap();
     let src = DVec3::new(3.0, 3.0, 2.0);
-    [
-        (120u32, 90u32),
-        (120, 70),
-        (30, 150),
-        (200, 120),
-        (60, 100),
-        (180, 170),
-        (120, 175),
-    ]
-    .into_iter()
-    .map(|(x, y)| {
-        let d = view.ray_dir(f64::from(x) + 0.5, f64::from(y) + 0.5);
-        let p = view.eye + d * (-view.eye.z / d.z);
-        let d2 = (src - p).length_squared();
-        (x, y, 0.5 * 1000.0 * (2.0 / d2.sqrt()) / d2 / PI)
-    })
-    .collect()
+    crate::render::FLOOR_PIXELS
+        .into_iter()
+        .map(|(x, y)| {
+            let d = view.ray_dir(f64::from(x) + 0.5, f64::from(y) + 0.5);
+            let p = view.eye + d * (-view.eye.z / d.z);
+            let d2 = (src - p).length_squared();
+            (x, y, 0.5 * 1000.0 * (2.0 / d2.sqrt()) / d2 / PI)
+        })
+        .collect()
 }
 
 fn render(dir: &std::path::Path, name: &str, extra: &[&str]) -> PathBuf {
@@ -212,7 +191,7 @@ fn vwrays_reads_the_camera_from_the_hdr_view_line() {
         .map(|t| t.parse().unwrap())
         .collect();
     assert_eq!(rays.len(), 240 * 180 * 6, "one ray per pixel");
-    let view = floor_camera().view().unwrap();
+    let view = crate::render::floor_camera().view().unwrap();
     for (x, y) in [(0u32, 0u32), (120, 90), (239, 0), (30, 150), (239, 179)] {
         let k = 6 * (y * 240 + x) as usize;
         let origin = DVec3::new(rays[k], rays[k + 1], rays[k + 2]);

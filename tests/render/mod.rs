@@ -153,14 +153,7 @@ fn isotropic_source_over_diffuse_floor_matches_analytic_luminance_in_the_float_i
         "floor",
     );
     let exitance = direct_isotropic(&mesh, src, i_cd);
-    let cam = Camera {
-        position: DVec3::new(3.0, 0.5, 2.5),
-        look_at: DVec3::new(3.0, 3.5, 0.0),
-        up: DVec3::Z,
-        fov_deg: 70.0,
-        width: 240,
-        height: 180,
-    };
+    let cam = floor_camera();
     let r = Renderer::new(&mesh, &cam).unwrap();
     let frame = r.shade(&exitance, None);
     let dir = util::test_dir("render_analytic");
@@ -174,16 +167,8 @@ fn isotropic_source_over_diffuse_floor_matches_analytic_luminance_in_the_float_i
     let vis = &r.visibility;
     let mut checked = 0;
     let mut worst: f64 = 0.0;
-    for (x, y) in [
-        (120, 90),
-        (120, 70),
-        (30, 150),
-        (200, 120),
-        (60, 100),
-        (180, 170),
-        (120, 175),
-    ] {
-        let i = y * 240 + x;
+    for (x, y) in FLOOR_PIXELS {
+        let i = (y * 240 + x) as usize;
         assert_ne!(
             vis.patch[i],
             candela::render::NO_PATCH,
@@ -192,7 +177,7 @@ fn isotropic_source_over_diffuse_floor_matches_analytic_luminance_in_the_float_i
         let p = vis.point[i];
         let d2 = (src - p).length_squared();
         let want = rho * i_cd * (h / d2.sqrt()) / d2 / PI;
-        let got = f64::from(img.get_pixel(x as u32, y as u32)[1]);
+        let got = f64::from(img.get_pixel(x, y)[1]);
         let rel = (got - want).abs() / want;
         worst = worst.max(rel);
         assert!(
@@ -211,6 +196,29 @@ fn isotropic_source_over_diffuse_floor_matches_analytic_luminance_in_the_float_i
     assert_eq!(checked, 7);
     eprintln!("worst relative error read from floor.hdr: {worst:.5}");
 }
+
+/// The camera of fixtures/render/isotropic_floor.toml and of the analytic floor tests.
+pub fn floor_camera() -> Camera {
+    Camera {
+        position: DVec3::new(3.0, 0.5, 2.5),
+        look_at: DVec3::new(3.0, 3.5, 0.0),
+        up: DVec3::Z,
+        fov_deg: 70.0,
+        width: 240,
+        height: 180,
+    }
+}
+
+/// The pixels the analytic floor tests check: each sees the floor.
+pub const FLOOR_PIXELS: [(u32, u32); 7] = [
+    (120, 90),
+    (120, 70),
+    (30, 150),
+    (200, 120),
+    (60, 100),
+    (180, 170),
+    (120, 175),
+];
 
 /// Compare an RGB8 picture with a golden PNG: at most `max_bad` pixels may differ by more
 /// than `tol` in a channel. With CANDELA_BLESS=1 the golden is (re)written. On failure a

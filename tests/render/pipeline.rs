@@ -5,7 +5,6 @@ use std::f64::consts::PI;
 use std::path::Path;
 
 use candela::pipeline::{self, RenderRequest};
-use candela::render::Camera;
 use glam::DVec3;
 
 use crate::util;
@@ -38,26 +37,11 @@ fn end_to_end_isotropic_floor_matches_analytic_luminance_in_the_hdr() {
         ],
     );
     let img = image::open(&out).unwrap().to_rgb32f();
-    let cam = Camera {
-        position: DVec3::new(3.0, 0.5, 2.5),
-        look_at: DVec3::new(3.0, 3.5, 0.0),
-        up: DVec3::Z,
-        fov_deg: 70.0,
-        width: 240,
-        height: 180,
-    };
+    let cam = super::floor_camera();
     let view = cam.view().unwrap();
     let src = DVec3::new(3.0, 3.0, 2.0);
     let mut worst: f64 = 0.0;
-    for (x, y) in [
-        (120u32, 90u32),
-        (120, 70),
-        (30, 150),
-        (200, 120),
-        (60, 100),
-        (180, 170),
-        (120, 175),
-    ] {
+    for (x, y) in super::FLOOR_PIXELS {
         let d = view.ray_dir(f64::from(x) + 0.5, f64::from(y) + 0.5);
         let t = -view.eye.z / d.z;
         let p = view.eye + d * t;
