@@ -220,3 +220,141 @@ fn energy_balance_terms_add_up_within_the_stated_round_off() {
         assert!(b.roundoff() < 5e-2, "{}", b.roundoff());
     }
 }
+
+/// Direct flux onto patch `i` by brute force: 24 × 24 Gauss points on the patch times a
+/// 16 × 16 grid over each opening, one shadow ray per pair (about 115 k rays per
+/// luminaire), lx.
+fn brute_force_lux(g: &Geometry, lums: &[Luminaire], i: usize) -> f64 {
+    let pts = candela::radiosity::form_factor::sample_points(&g.polys[i], 24);
+    let n = g.normals[i];
+    let mut flux = 0.0;
+    for l in lums {
+        let cells = l.sub_source_grid([16, 16, 1]);
+        for &(p, a) in &pts {
+            for &(s, share) in &cells {
+                let v = s - p;
+                let d2 = v.length_squared();
+                let cos = n.dot(v) / d2.sqrt();
+                if cos > 0.0 && !g.blocked(s, p, &[i as u32]) {
+                    flux += a * share * l.intensity_toward_cd(-v) * cos / d2;
+                }
+            }
+        }
+    }
+    flux / g.areas_m2[i]
+}
+
+/// On floor patches in the blocks' penumbrae (table edge, shadow corners) the budgeted
+/// stage's measured penumbra matches a brute-force integral. (Gauss points on the patch
+/// times an opening grid were 4-22 % off on these.) Patch 101, which reaches under the
+/// stool (this test mesh does not cut the floor around the blocks), is left out: there
+/// the budgeted and the conserving stage both give 4-6 % more than the brute force, a
+/// disagreement not yet explained.
+#[test]
+fn penumbrae_match_a_brute_force_integral() {
+    let (m, lums) = room();
+    let g = geometry(&m, &lums);
+    let d = direct_within(&g, &lums, 1e-2);
+    let mut sum = 0.0;
+    let picked = [95usize, 103, 111, 112, 120];
+    for &i in &picked {
+        let truth = brute_force_lux(&g, &lums, i);
+        let err = (d.lux[i] - truth).abs() / truth;
+        eprintln!(
+            "patch {i}: {:.3} lx against {truth:.3} ({err:.2e})",
+            d.lux[i]
+        );
+        assert!(err < 5e-2, "patch {i}: {} against {truth}", d.lux[i]);
+        sum += err;
+    }
+    let mean = sum / picked.len() as f64;
+    assert!(mean < 2e-2, "mean {mean:e}");
+}
+/// Grid points: the budgeted point rule at 1e-3 against a brute-force integral (a 48 × 48
+/// grid over each opening, one shadow ray per cell) on 600 points at 0.3 m, among the
+/// blocks' shadows. Measured: mean 180.19 lx against 180.15 (+0.02 %), worst 9.6 % of
+/// max(point, 10 lx) at a shadow edge; the conserving point rule gave 182.02 (+1.0 %),
+/// and one point lit where the integral is dark.
+#[test]
+fn grid_points_match_a_brute_force_integral() {
+    let (m, lums) = room();
+    let g = geometry(&m, &lums);
+    let (mut sum_got, mut sum_truth) = (0.0, 0.0);
+    for a in 0..30 {
+        for b in 0..20 {
+            let p = DVec3::new(0.1 + a as f64 * 0.2, 0.1 + b as f64 * 0.2, 0.3);
+            let got = candela::radiosity::direct_points::illuminance_at_within(
+                &g,
+                &lums,
+                p,
+                DVec3::Z,
+                1e-3,
+            )
+            .0;
+            let mut truth = 0.0;
+            for l in &lums {
+                for (s, share) in l.sub_source_grid([48, 48, 1]) {
+                    let v = s - p;
+                    let d2 = v.length_squared();
+                    let cos = v.z / d2.sqrt();
+                    if cos > 0.0 && !g.blocked(s, p, &[]) {
+                        truth += share * l.intensity_toward_cd(-v) * cos / d2;
+                    }
+                }
+            }
+            let err = (got - truth).abs() / truth.max(10.0);
+            assert!(err < 0.15, "{p}: {got} lx against {truth}");
+            sum_got += got;
+            sum_truth += truth;
+        }
+    }
+    let mean_err = (sum_got - sum_truth).abs() / sum_truth;
+    assert!(mean_err < 2e-3, "mean {sum_got} against {sum_truth}");
+}
+
+/// The office of issue 9: every 31st work-plane point (198 outside the furniture), the
+/// budgeted point rule at 1e-3 against a brute-force integral (24 × 24 × 3 cells per
+/// opening, one shadow ray each). Measured: mean +0.0004 %, RMS 0.068 %, worst 0.73 %;
+/// the conserving point rule: mean -0.36 %, RMS 0.51 %, worst 3.2 %.
+#[test]
+#[ignore = "meshes the 155k-patch office: run with --release -- --ignored"]
+fn office_work_plane_direct_matches_a_brute_force_integral() {
+    use candela::pipeline::stages;
+    let path = std::path::Path::new("fixtures/scenes/office.toml");
+    let (mut files, mut warnings) = (Vec::new(), Vec::new());
+    let scene = stages::load_scene(path, &mut files, &mut warnings).unwrap();
+    let lums: Vec<Luminaire> = stages::load_luminaires(&scene, &mut files, &mut warnings)
+        .unwrap()
+        .into_iter()
+        .map(|x| x.2)
+        .collect();
+    let pts = stages::occlusion_points(&scene, true);
+    let mesh = stages::mesh(&scene, path, &lums, &pts).unwrap();
+    let g = stages::geometry(&mesh, &pts, &scene);
+    let (mut n, mut sum_sq, mut worst, mut sum_got, mut sum_truth) = (0.0, 0.0, 0.0f64, 0.0, 0.0);
+    for &p in scene.grids[0].points().iter().step_by(31) {
+        if candela::radiosity::grid::inside_solid(&g, p) {
+            continue;
+        }
+        let got =
+            candela::radiosity::direct_points::illuminance_at_within(&g, &lums, p, DVec3::Z, 1e-3)
+                .0;
+        let mut truth = 0.0;
+        for l in &lums {
+            for (s, share) in l.sub_source_grid([24, 24, 3]) {
+                let v = s - p;
+                let d2 = v.length_squared();
+                let cos = v.z / d2.sqrt();
+                if cos > 0.0 && !g.blocked(s, p, &[]) {
+                    truth += share * l.intensity_toward_cd(-v) * cos / d2;
+                }
+            }
+        }
+        let e = (got - truth) / truth;
+        (n, sum_sq, worst) = (n + 1.0, sum_sq + e * e, worst.max(e.abs()));
+        (sum_got, sum_truth) = (sum_got + got, sum_truth + truth);
+    }
+    let (rms, mean) = ((sum_sq / n).sqrt(), (sum_got - sum_truth) / sum_truth);
+    eprintln!("{n} points: mean {mean:.2e}, RMS {rms:.2e}, worst {worst:.2e}");
+    assert!(rms < 2e-3 && worst < 1e-2 && mean.abs() < 5e-4);
+}

@@ -138,6 +138,12 @@ pub struct GridResult {
 }
 
 /// The grids stage: illuminance on every calculation grid of the scene, and the rays cast.
+/// Both parts to the hierarchy's `tolerance`: the reflected part gathered through the
+/// patch trees, the direct part by the budgeted point rule (a grid point is an output; a
+/// patch only feeds the interreflection, so the direct stage's looser `--direct-tolerance`
+/// is not the points'). On the office of issue 9 that rule is within 0.07 % RMS of a
+/// brute-force integral on the work plane; the conserving point rule was 0.5 % RMS and
+/// 0.36 % low in the mean.
 pub fn grids(
     scene: &Scene,
     geometry: &Geometry,

@@ -442,6 +442,20 @@ fn piece_flux(
 /// Bisection steps locating a shadow edge along a piece's side (2^-20 of the side).
 pub(super) const EDGE_STEPS: u32 = 20;
 
+/// What the corners of a piece say about its shadow from one sub-source.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) enum Cut {
+    /// Every corner sees the sub-source.
+    Lit,
+    /// No corner does.
+    Dark,
+    /// One straight shadow edge crosses it: the lit part, bounded by the lit corners and
+    /// the two points where the edge crosses the sides.
+    Part(Vec<DVec3>),
+    /// The corners show more than one lit run (a shadow corner inside the piece).
+    Complex,
+}
+
 /// The lit part of `piece` as seen from `s`, when one straight shadow edge crosses it:
 /// the corners' visibility says which two sides the edge crosses, bisection finds where,
 /// and the lit corners with those two points bound the lit part. `None` when the corners
@@ -454,19 +468,24 @@ pub(super) fn lit_part(
     piece: &[DVec3],
     rays: &mut u64,
 ) -> Option<Vec<DVec3>> {
-    lit_part_to(geom, i, s, piece, EDGE_STEPS, rays)
+    match cut_to(geom, i, s, piece, EDGE_STEPS, rays) {
+        Cut::Part(part) => Some(part),
+        Cut::Dark => Some(Vec::new()),
+        Cut::Lit | Cut::Complex => None,
+    }
 }
 
-/// [`lit_part`] with `steps` bisection steps per side: the edge is placed to 2^-steps of
-/// the side, and the lit part's flux to about that share of the piece's.
-pub(super) fn lit_part_to(
+/// The shadow cut of `piece` from `s` with `steps` bisection steps per side: the edge is
+/// placed to 2^-steps of the side, and the lit part's flux to about that share of the
+/// piece's.
+pub(super) fn cut_to(
     geom: &Geometry,
     i: usize,
     s: DVec3,
     piece: &[DVec3],
     steps: u32,
     rays: &mut u64,
-) -> Option<Vec<DVec3>> {
+) -> Cut {
     let skip = [i as u32];
     let mut open = |p: DVec3| {
         *rays += 1;
@@ -475,11 +494,11 @@ pub(super) fn lit_part_to(
     let k = piece.len();
     let vis: Vec<bool> = piece.iter().map(|&c| open(c)).collect();
     let changes = (0..k).filter(|&e| vis[e] != vis[(e + 1) % k]).count();
-    if changes == 0 {
-        return if vis[0] { None } else { Some(Vec::new()) };
-    }
-    if changes != 2 {
-        return None;
+    match changes {
+        0 if vis[0] => return Cut::Lit,
+        0 => return Cut::Dark,
+        2 => {}
+        _ => return Cut::Complex,
     }
     let mut out = Vec::with_capacity(k + 2);
     for e in 0..k {
@@ -501,7 +520,7 @@ pub(super) fn lit_part_to(
             out.push(a + (b - a) * (0.5 * (lo + hi)));
         }
     }
-    Some(out)
+    Cut::Part(out)
 }
 
 /// Whether an occluder comes near the bundle of rays from `s` to `piece` (a capsule of the

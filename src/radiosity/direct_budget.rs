@@ -22,15 +22,13 @@
 //! * **Shadow rays only where an occluder can lie** between the opening and the patch
 //!   (the occluder BVH tested against the capsule around the segment between them), and
 //!   **penumbrae measured, not modelled.** Such a pair always takes its share of the
-//!   budget (half for the law and the pieces, half for the penumbra). It is computed on
-//!   the law's sub-source grid first; only when its shadow rays disagree (some sub-source
-//!   sees an edge across the patch, or the opening's rim and the patch's centre see
-//!   different things) is the grid halved, until two grids agree within the penumbra's
-//!   half. Shadow edges across the patch are refined while the edge's piece carries more
-//!   than [`EDGE_SHARE`] of the pair's budget; the exact edge cut of the conserving stage
-//!   is kept for the pieces still above it at the last level. (A model, `0.6 c/d` of the
-//!   pair wherever an occluder may shadow, asked for 64 sub-sources on most shadowed
-//!   pairs and made this stage dearer than the conserving one.)
+//!   budget: half for the unshadowed flux (the law and the pieces, no ray), half for the
+//!   part of it that gets past the occluders, measured on shadow rays between the patch's
+//!   Gauss points and a grid over the opening and refined only where those rays disagree
+//!   ([`super::penumbra`]). (Two earlier designs cost more than the conserving stage on
+//!   the office: a model, `0.6 c/d` of the pair wherever an occluder may shadow, and
+//!   halving the whole pair's sub-source grid, pieces and edge cuts included, where its
+//!   rays disagreed, about a thousand rays per penumbral pair.)
 //!
 //! The patch fluxes then add up to the emitted flux only to within the budget; the
 //! estimate of how far ([`super::Direct::error_lm`], the sum of the budgets spent) is what
@@ -41,12 +39,12 @@ use rayon::prelude::*;
 
 use super::bound::IntensityBound;
 use super::direct::{
-    Direct, EDGE_STEPS, Gathered, MAX_DEPTH, PieceSamples, SHADOW_LEVELS, corners_lit_dark,
-    lit_part_to, near_occluder, quarters, sample_piece, solid_angle,
+    Direct, Gathered, MAX_DEPTH, PieceSamples, quarters, sample_piece, solid_angle,
 };
 use super::form_factor::diameter;
 use super::geometry::Geometry;
 use super::luminaire::{FIVE_TIMES, Luminaire};
+use super::penumbra::{self, Receiver};
 
 /// Of a patch's budget, the part that pairs bounded below it may take unsampled.
 pub const SKIP_SHARE: f64 = 0.25;
@@ -60,9 +58,6 @@ pub const PIECE: f64 = 1e-2;
 /// Pieces are never wider than this as seen from a sub-source, rad (the conserving
 /// stage's near rule: a piece nearer than twice its size is split).
 const MAX_PIECE_W: f64 = 0.5;
-/// A piece a shadow edge crosses is split while its flux exceeds this share of the
-/// pair's budget.
-pub const EDGE_SHARE: f64 = 0.5;
 
 /// A luminaire with what the budget needs of it.
 pub(super) struct Source<'a> {
@@ -162,8 +157,13 @@ fn pairs_of(geom: &Geometry, i: usize, sources: &[Source]) -> Vec<Pair> {
         if i_max <= 0.0 {
             continue;
         }
+        // The patch's solid angle, projected: every patch point lies in its plane, so the
+        // cosine toward any sub-source is at most (n·v + radius) / gap. (Without the
+        // cosine, the grazing ceiling far from a luminaire 5 cm below it was bounded at
+        // ten times what it can receive, and the budget with it.)
         let omega = if gap > 0.0 {
-            (a / (gap * gap)).min(std::f64::consts::TAU)
+            let cos_max = ((n.dot(v) + src.radius_m) / gap).clamp(0.0, 1.0);
+            (a / (gap * gap)).min(std::f64::consts::TAU) * cos_max
         } else {
             std::f64::consts::TAU
         };
@@ -329,31 +329,16 @@ fn gather(geom: &Geometry, i: usize, sources: &[Source], tol: f64) -> (Gathered,
 #[derive(Debug, Clone, Copy)]
 struct Ctl {
     level: u32,
-    shadow: u32,
     /// A piece wider than this as seen from its sub-source (rad) is split.
     max_w: f64,
-    /// The pair's budget times the sub-source's share, lm.
-    eps_lm: f64,
-    /// An occluder can lie between the opening and the patch.
-    shadows: bool,
-}
-
-/// Whether any shadow ray of a pair found its sub-source visible, and any blocked.
-#[derive(Debug, Clone, Copy, Default)]
-pub(super) struct Seen {
-    pub lit: bool,
-    pub dark: bool,
 }
 
 /// Flux onto patch `i` from one luminaire to within `eps_lm` (model).
 ///
 /// The point-source law and the pieces take the budget where no occluder can lie; where
-/// one can, they take half and the penumbra the other half, measured rather than
-/// modelled: the pair is first computed on the law's sub-source grid, and only when its
-/// shadow rays disagree (an edge crosses the patch as seen from some sub-source, or the
-/// opening's rim and the patch's centre see different things) is the grid halved, until
-/// two grids agree within that half (the later one is kept; its error is about their
-/// difference, as a penumbra's sampling error halves with the cell).
+/// one can, they take half of it for the unshadowed flux and the penumbra the other half,
+/// measured rather than modelled: the part of the opening the patch sees is found on
+/// shadow rays ([`penumbra::visible`]), refined only while they disagree.
 fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out: &mut Gathered) {
     let weight = p.est_lm.max(0.05 * p.bound_lm);
     let r = if weight > 0.0 { eps_lm / weight } else { 1.0 };
@@ -381,86 +366,30 @@ fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out
             .collect()
     };
     let counts = src.lum.grid_counts(FIVE_TIMES * cell);
-    let mut seen = Seen::default();
-    let mut flux = grid_flux(
-        geom, i, src, counts, max_w, eps_lm, p.shadows, &pieces, out, &mut seen,
-    );
-    if !p.shadows {
-        out.flux_lm += flux;
+    let open = grid_flux(geom, i, src, counts, max_w, &pieces, out);
+    if !p.shadows || open <= 0.0 {
+        out.flux_lm += open;
         return;
     }
-    if !(seen.lit && seen.dark) {
-        let skip = [i as u32];
-        let rim = rim_seen(
-            geom,
-            src,
-            geom.centroids[i],
-            geom.normals[i],
-            &skip,
-            &mut out.rays,
-        );
-        seen.lit |= rim.lit;
-        seen.dark |= rim.dark;
-    }
-    if seen.lit && seen.dark {
-        let eps_pen = (1.0 - PENUMBRA_SHARE_REST) * eps_lm;
-        flux = refine_penumbra(src, cell, counts, flux, eps_pen, |counts| {
-            let mut s = Seen::default();
-            grid_flux(
-                geom, i, src, counts, max_w, eps_lm, true, &pieces, out, &mut s,
-            )
-        });
-    }
-    out.flux_lm += flux;
-}
-
-/// Where a pair's shadow rays disagree, its penumbra's error is measured: from the grid the
-/// law asked for (`cell`, no larger than the opening), the sub-source grid is halved until
-/// two successive answers of `at` agree within `eps` or the grid stops growing. Returns the
-/// finest answer; `got` is the answer on `counts`.
-pub(super) fn refine_penumbra(
-    src: &Source,
-    cell: f64,
-    mut counts: [usize; 3],
-    mut got: f64,
-    eps: f64,
-    mut at: impl FnMut([usize; 3]) -> f64,
-) -> f64 {
-    let mut cell = cell.min(src.size_m);
-    loop {
-        cell *= 0.5;
-        let next = src.lum.grid_counts(FIVE_TIMES * cell);
-        if next == counts {
-            return got;
-        }
-        counts = next;
-        let finer = at(counts);
-        let diff = (finer - got).abs();
-        got = finer;
-        if diff <= eps {
-            return got;
-        }
-    }
+    let eps_pen = (1.0 - PENUMBRA_SHARE_REST) * eps_lm / open;
+    let seen = penumbra::visible(geom, src, Receiver::Patch(i), eps_pen, &mut out.rays);
+    out.flux_lm += open * seen.fraction;
 }
 
 /// Of a shadowed pair's budget, the share the point-source law and the pieces take; the
-/// penumbra's sub-source refinement has the rest.
+/// penumbra's visibility refinement has the rest.
 pub const PENUMBRA_SHARE_REST: f64 = 0.5;
 
-/// The pair's flux on the sub-source grid `counts`, lm (rays and samples counted in
-/// `out`, what its shadow rays saw in `seen`).
-#[allow(clippy::too_many_arguments)]
+/// The pair's unshadowed flux on the sub-source grid `counts`, lm (samples counted in
+/// `out`).
 fn grid_flux(
     geom: &Geometry,
     i: usize,
     src: &Source,
     counts: [usize; 3],
     max_w: f64,
-    eps_lm: f64,
-    shadows: bool,
     pieces: &[Vec<DVec3>],
     out: &mut Gathered,
-    seen: &mut Seen,
 ) -> f64 {
     let n = geom.normals[i];
     let poly = &geom.polys[i];
@@ -469,60 +398,18 @@ fn grid_flux(
         if n.dot(s - poly[0]) <= 0.0 {
             continue;
         }
-        let ctl = Ctl {
-            level: 0,
-            shadow: SHADOW_LEVELS,
-            max_w,
-            eps_lm: eps_lm * share,
-            shadows,
-        };
+        let ctl = Ctl { level: 0, max_w };
         for piece in pieces {
-            piece_flux(geom, i, src, s, share, piece, ctl, &mut g, seen);
+            piece_flux(geom, i, src, s, share, piece, ctl, &mut g);
         }
     }
-    out.rays += g.rays;
     out.samples += g.samples;
     g.flux_lm
 }
 
-/// Shadow rays from the receiver at `c` (normal `n`, on patch `skip`) to the rim of the
-/// opening (the ends of its two axes): a penumbra there that the sub-source grid's rays
-/// may have stepped over.
-pub(super) fn rim_seen(
-    geom: &Geometry,
-    src: &Source,
-    c: DVec3,
-    n: DVec3,
-    skip: &[u32],
-    rays: &mut u64,
-) -> Seen {
-    let lum = src.lum;
-    let (l, w) = lum.opening_m;
-    let mut seen = Seen::default();
-    for v in [
-        DVec3::new(0.5 * l, 0.0, 0.0),
-        DVec3::new(-0.5 * l, 0.0, 0.0),
-        DVec3::new(0.0, 0.5 * w, 0.0),
-        DVec3::new(0.0, -0.5 * w, 0.0),
-    ] {
-        let s = lum.position + lum.rotation * v;
-        if n.dot(s - c) <= 0.0 {
-            continue;
-        }
-        *rays += 1;
-        if geom.blocked(s, c, skip) {
-            seen.dark = true;
-        } else {
-            seen.lit = true;
-        }
-    }
-    seen
-}
-
-/// Flux from the sub-source at `s` onto `piece` of patch `i`: exact solid angle times the
-/// weighted mean intensity at its sample points, split while wider than `ctl.max_w` and,
-/// where a shadow edge crosses it, while it carries more than [`EDGE_SHARE`] of the
-/// budget.
+/// Unshadowed flux from the sub-source at `s` onto `piece` of patch `i`: exact solid
+/// angle times the weighted mean intensity at its sample points, split while wider than
+/// `ctl.max_w` as seen from the sub-source.
 #[allow(clippy::too_many_arguments)]
 fn piece_flux(
     geom: &Geometry,
@@ -533,7 +420,6 @@ fn piece_flux(
     piece: &[DVec3],
     ctl: Ctl,
     out: &mut Gathered,
-    seen: &mut Seen,
 ) {
     let lum = src.lum;
     let size = diameter(piece);
@@ -556,61 +442,12 @@ fn piece_flux(
             ..ctl
         };
         for sub in quarters(piece) {
-            piece_flux(geom, i, src, s, share, &sub, next, out, seen);
+            piece_flux(geom, i, src, s, share, &sub, next, out);
         }
         return;
     }
-    let PieceSamples {
-        num,
-        num_open,
-        wsum,
-        mut lit,
-        mut dark,
-    } = sample_piece(geom, i, lum, s, piece, ctl.shadows, out);
-    seen.lit |= lit;
-    seen.dark |= dark;
-    if wsum <= 0.0 || num_open <= 0.0 {
-        return;
-    }
-    let omega = solid_angle(s, piece).abs();
-    let open_lm = share * omega * (num_open / wsum);
-    let big = open_lm > EDGE_SHARE * ctl.eps_lm;
-    // Where the samples agree but an occluder comes near this piece's rays, its corners
-    // may still disagree; worth asking only for a piece that carries budget.
-    if ctl.shadows && big && ctl.shadow > 0 && !(lit && dark) && near_occluder(geom, i, s, piece) {
-        let (l, d) = corners_lit_dark(geom, i, s, piece, out);
-        lit |= l;
-        dark |= d;
-        seen.lit |= l;
-        seen.dark |= d;
-    }
-    // At the last level a piece that carries budget is cut along its shadow edge when
-    // its samples disagree or an occluder comes near its rays (the edge may run between
-    // samples and corners alike).
-    let edge =
-        lit && dark || ctl.shadow == 0 && ctl.shadows && big && near_occluder(geom, i, s, piece);
-    if edge && big {
-        if ctl.shadow > 0 {
-            let next = Ctl {
-                level: ctl.level + 1,
-                shadow: ctl.shadow - 1,
-                ..ctl
-            };
-            for sub in quarters(piece) {
-                piece_flux(geom, i, src, s, share, &sub, next, out, seen);
-            }
-            return;
-        }
-        // The edge placed to a tenth of the budget the piece carries, not to 2^-20.
-        let steps = ((open_lm / (0.1 * ctl.eps_lm)).log2().ceil() as u32).clamp(4, EDGE_STEPS);
-        if let Some(part) = lit_part_to(geom, i, s, piece, steps, &mut out.rays) {
-            if part.len() >= 3 {
-                out.flux_lm += share * solid_angle(s, &part).abs() * (num_open / wsum);
-            }
-            return;
-        }
-    }
-    if num > 0.0 {
-        out.flux_lm += share * omega * (num / wsum);
+    let PieceSamples { num, wsum, .. } = sample_piece(geom, i, lum, s, piece, false, out);
+    if wsum > 0.0 && num > 0.0 {
+        out.flux_lm += share * solid_angle(s, piece).abs() * (num / wsum);
     }
 }

@@ -7,11 +7,10 @@
 
 use glam::DVec3;
 
-use super::direct_budget::{
-    Contribution, LAW, PENUMBRA_SHARE_REST, Share, Source, allocate, refine_penumbra, rim_seen,
-};
+use super::direct_budget::{Contribution, LAW, PENUMBRA_SHARE_REST, Share, Source, allocate};
 use super::geometry::Geometry;
 use super::luminaire::FIVE_TIMES;
+use super::penumbra::{self, Receiver};
 
 /// Direct illuminance, lx, at `p` (unit normal `n`) from `luminaires` to relative error
 /// `tol`, and the shadow rays cast: the budgeted counterpart of
@@ -35,7 +34,7 @@ pub fn illuminance_at_within(
 
 /// Illuminance, lx, at `p` with unit normal `n` to relative error `tol`, and the shadow
 /// rays cast. `skip` names the patch the point lies on.
-fn illuminance_within(
+pub(super) fn illuminance_within(
     geom: &Geometry,
     sources: &[Source],
     p: DVec3,
@@ -52,8 +51,10 @@ fn illuminance_within(
         }
         let d = v.length();
         let gap = d - src.radius_m;
+        // Projected: the cosine toward any sub-source is at most (n·v + radius) / gap.
         let (half, inv2) = if gap > 0.0 {
-            ((src.radius_m / d).asin(), 1.0 / (gap * gap))
+            let cos_max = ((n.dot(v) + src.radius_m) / gap).clamp(0.0, 1.0);
+            ((src.radius_m / d).asin(), cos_max / (gap * gap))
         } else {
             (std::f64::consts::PI, f64::INFINITY)
         };
@@ -106,38 +107,28 @@ fn illuminance_within(
         let r_law = if shadows { PENUMBRA_SHARE_REST * r } else { r };
         let cell = d * (r_law / LAW).sqrt();
         let counts = src.lum.grid_counts(FIVE_TIMES * cell);
-        let (mut got, mut seen) = from_grid(geom, src, counts, p, n, shadows, skip, &mut rays);
-        if shadows && !(seen.0 && seen.1) {
-            let rim = rim_seen(geom, src, p, n, skip, &mut rays);
-            seen = (seen.0 || rim.lit, seen.1 || rim.dark);
+        let open = from_grid(src, counts, p, n);
+        if !shadows || open <= 0.0 {
+            e += open;
+            continue;
         }
-        // Where the grid's shadow rays disagree, the penumbra's error is measured: the
-        // grid is halved until two agree within the rest of the budget.
-        if seen.0 && seen.1 {
-            let eps_pen = (1.0 - PENUMBRA_SHARE_REST) * eps;
-            got = refine_penumbra(src, cell, counts, got, eps_pen, |counts| {
-                from_grid(geom, src, counts, p, n, true, skip, &mut rays).0
-            });
-        }
+        // Where an occluder can lie between, the part of the opening the point sees is
+        // measured on shadow rays, refined while they disagree ([`penumbra::visible`]).
+        let eps_pen = (1.0 - PENUMBRA_SHARE_REST) * eps / open;
+        let at = Receiver::Point {
+            at: p,
+            normal: n,
+            skip,
+        };
+        let got = open * penumbra::visible(geom, src, at, eps_pen, &mut rays).fraction;
         e += got;
     }
     (e, rays)
 }
 
-/// Illuminance, lx, at `p` from one luminaire's sub-source grid `counts`, and whether its
-/// shadow rays found any sub-source (lit, blocked).
-#[allow(clippy::too_many_arguments)]
-fn from_grid(
-    geom: &Geometry,
-    src: &Source,
-    counts: [usize; 3],
-    p: DVec3,
-    n: DVec3,
-    shadows: bool,
-    skip: &[u32],
-    rays: &mut u64,
-) -> (f64, (bool, bool)) {
-    let (mut e, mut lit, mut dark) = (0.0, false, false);
+/// Unshadowed illuminance, lx, at `p` from one luminaire's sub-source grid `counts`.
+fn from_grid(src: &Source, counts: [usize; 3], p: DVec3, n: DVec3) -> f64 {
+    let mut e = 0.0;
     for (s, share) in src.lum.sub_source_grid(counts) {
         let to_src = s - p;
         let d2 = to_src.length_squared();
@@ -148,19 +139,7 @@ fn from_grid(
         if cos <= 0.0 {
             continue;
         }
-        let i_cd = src.lum.intensity_toward_cd(-to_src) * share;
-        if i_cd <= 0.0 {
-            continue;
-        }
-        if shadows {
-            *rays += 1;
-            if geom.blocked(s, p, skip) {
-                dark = true;
-                continue;
-            }
-            lit = true;
-        }
-        e += i_cd * cos / d2;
+        e += src.lum.intensity_toward_cd(-to_src) * share * cos / d2;
     }
-    (e, (lit, dark))
+    e
 }

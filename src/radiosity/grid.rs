@@ -1,6 +1,7 @@
-//! Illuminance on calculation grids: direct from the luminaires (conserving, as the
-//! patches' direct stage; [`super::direct_points`] holds the budgeted alternative) plus the
-//! light reflected by every patch, `E_ind(p) = Σ_j M_j F(p → j) V(p, j)`.
+//! Illuminance on calculation grids: direct from the luminaires to the output's tolerance
+//! ([`super::direct_points`]; on the office of issue 9 within 0.07 % RMS of a brute-force
+//! integral, where the conserving stage's point rule was 0.5 % RMS and 0.36 % low) plus
+//! the light reflected by every patch, `E_ind(p) = Σ_j M_j F(p → j) V(p, j)`.
 //!
 //! `F(p → j)` is Lambert's contour formula near the patch and Gauss points on it farther
 //! away (the same switches as the patch-to-patch kernels); visibility rays are cast only
@@ -10,7 +11,7 @@
 use glam::DVec3;
 use rayon::prelude::*;
 
-use super::direct::illuminance_at;
+use super::direct_points::illuminance_within;
 use super::form_factor::{FAR_RATIO, FAR2_RATIO, point_to_polygon, sample_points};
 use super::geometry::Geometry;
 use super::hierarchy::DEFAULT_TOLERANCE;
@@ -48,7 +49,9 @@ pub fn illuminance(
     illuminance_with(geom, luminaires, rad, points, normal, DEFAULT_TOLERANCE)
 }
 
-/// [`illuminance`] with the hierarchy's tolerance τ (`solve --tolerance`).
+/// [`illuminance`] with the hierarchy's tolerance τ (`solve --tolerance`), which both
+/// parts are held to: the direct part by the budgeted point rule
+/// ([`super::direct_points`]), the reflected part through the patch trees.
 pub fn illuminance_with(
     geom: &Geometry,
     luminaires: &[Luminaire],
@@ -57,6 +60,7 @@ pub fn illuminance_with(
     normal: DVec3,
     tolerance: f64,
 ) -> (Vec<GridValue>, u64) {
+    let sources = super::direct_budget::sources(luminaires);
     let m_lum: Vec<f64> = rad.exitance.iter().map(luminous).collect();
     let tree = (geom.len() > DENSE_MAX_PATCHES).then(|| {
         let tree = Tree::new(geom);
@@ -75,7 +79,7 @@ pub fn illuminance_with(
                 };
                 return (zero, INSIDE_PROBES.len() as u64);
             }
-            let (direct_lux, rays) = illuminance_at(geom, luminaires, p, normal, &[]);
+            let (direct_lux, rays) = illuminance_within(geom, &sources, p, normal, &[], tolerance);
             let leaf = |j: usize| patch_share(geom, &m_lum, p, normal, j);
             let (ind, more) = match &tree {
                 Some((tree, ex)) => reflected_at(geom, tree, ex, tolerance, p, normal, &leaf),

@@ -19,6 +19,7 @@ pub mod geometry;
 pub mod grid;
 pub mod hierarchy;
 pub mod luminaire;
+mod penumbra;
 pub mod result;
 pub mod solve;
 pub mod stop;

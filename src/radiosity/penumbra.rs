@@ -1,0 +1,301 @@
+//! The visible part of a luminaire's opening, seen from a receiver an occluder may shadow.
+//!
+//! The budgeted direct stage splits a shadowed pair's flux into two factors it can judge
+//! apart: the unshadowed flux (the point-source law and the pieces, computed without a
+//! ray) and the part of it that gets past the occluders, measured here. A probe first
+//! casts rays from the receiver's extremes (a patch's corners) to the opening's rim: when
+//! they agree, the pair is in full light or full shadow and costs those 16 rays at most.
+//! Only a pair in a penumbra pays for more: shadow rays between points spread over the
+//! patch and the opening together by a Halton sequence (bases 2, 3 on the patch; 5, 7, 11
+//! on the opening), each weighted by the unshadowed integrand `I cos / d²` there, in
+//! nested sets of [`LEVELS`] rays that stop once two successive estimates agree within the
+//! pair's penumbra budget. A nested set reuses the rays of the one before it.
+//!
+//! Two designs before this one cost more or erred more: refining the whole pair where its
+//! rays disagreed (every sub-source with its pieces and edge cuts, about a thousand rays
+//! per penumbral pair on the office of issue 9), and a grid of opening cells times edge
+//! cuts of the patch (accurate, but thousands of rays per penumbral pair again). Gauss
+//! points on the patch times an opening grid missed slivers of light along a table's edge
+//! (10-22 % of a floor patch's light in the small room of tests/direct_budget).
+
+use glam::DVec3;
+
+use super::direct_budget::Source;
+use super::geometry::Geometry;
+use super::luminaire::OpeningKind;
+
+/// Rays of the nested estimates of a penumbra, coarse to fine, for a patch; a point
+/// receiver takes a quarter of each.
+pub const LEVELS: [usize; 3] = [16, 64, 256];
+
+/// A receiver: a patch (its index, for its sample points and to skip its own triangles)
+/// or a single point.
+#[derive(Debug, Clone, Copy)]
+pub enum Receiver<'a> {
+    /// Patch `i` of the geometry.
+    Patch(usize),
+    /// A point with its normal, lying on the patches `skip` (if any).
+    Point {
+        /// Position, m.
+        at: DVec3,
+        /// Unit normal.
+        normal: DVec3,
+        /// Patches the point lies on.
+        skip: &'a [u32],
+    },
+}
+
+/// What a visibility measurement found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Visible {
+    /// Visible part of the unshadowed flux, in [0, 1].
+    pub fraction: f64,
+    /// Estimated error of `fraction` (the change of the last refinement; 0 when every ray
+    /// of the first level agreed).
+    pub error: f64,
+}
+
+/// The visible part of `src`'s opening from `receiver`, refined while two levels differ by
+/// more than `eps` (relative to the unshadowed flux); shadow rays counted in `rays`.
+pub fn visible(
+    geom: &Geometry,
+    src: &Source,
+    receiver: Receiver,
+    eps: f64,
+    rays: &mut u64,
+) -> Visible {
+    let (lit, dark) = probe(geom, src, receiver, rays);
+    if !(lit && dark) {
+        let fraction = if dark { 0.0 } else { 1.0 };
+        return Visible {
+            fraction,
+            error: 0.0,
+        };
+    }
+    let per = match receiver {
+        Receiver::Patch(_) => 1,
+        Receiver::Point { .. } => 4,
+    };
+    let mut sums = Sums::default();
+    let mut got = Visible {
+        fraction: 1.0,
+        error: 0.0,
+    };
+    for (k, &n) in LEVELS.iter().enumerate() {
+        sums.extend_to(geom, src, receiver, n / per, rays);
+        let v = sums.fraction();
+        if k > 0 {
+            got.error = (v - got.fraction).abs();
+        }
+        got.fraction = v;
+        if k > 0 && got.error <= eps {
+            break;
+        }
+    }
+    got
+}
+
+/// Running sums of a nested estimate: unshadowed and visible weight, and rays so far.
+#[derive(Debug, Default)]
+struct Sums {
+    open: f64,
+    seen: f64,
+    done: usize,
+}
+
+impl Sums {
+    fn fraction(&self) -> f64 {
+        if self.open > 0.0 {
+            self.seen / self.open
+        } else {
+            1.0
+        }
+    }
+
+    /// Cast the rays `done..n` of the sequence.
+    fn extend_to(
+        &mut self,
+        geom: &Geometry,
+        src: &Source,
+        receiver: Receiver,
+        n: usize,
+        rays: &mut u64,
+    ) {
+        let lum = src.lum;
+        for k in self.done..n {
+            let j = k as u64 + 1;
+            let (p, normal, skip_one, skip): (DVec3, DVec3, [u32; 1], &[u32]) = match receiver {
+                Receiver::Patch(i) => {
+                    let uv = (radical_inverse(j, 2), radical_inverse(j, 3));
+                    let (p, jac) = point_on(&geom.polys[i], uv);
+                    if jac <= 0.0 {
+                        continue;
+                    }
+                    (p, geom.normals[i], [i as u32], &[])
+                }
+                Receiver::Point { at, normal, skip } => (at, normal, [u32::MAX], skip),
+            };
+            let s = point_in_opening(
+                src,
+                [
+                    radical_inverse(j, 5),
+                    radical_inverse(j, 7),
+                    radical_inverse(j, 11),
+                ],
+            );
+            let to_src = s - p;
+            let d2 = to_src.length_squared();
+            if d2 <= 0.0 {
+                continue;
+            }
+            let cos = normal.dot(to_src) / d2.sqrt();
+            let w = lum.intensity_toward_cd(-to_src) * cos.max(0.0) / d2;
+            if w <= 0.0 {
+                continue;
+            }
+            self.open += w;
+            *rays += 1;
+            let blocked = if skip.is_empty() {
+                geom.blocked(s, p, &skip_one)
+            } else {
+                geom.blocked(s, p, skip)
+            };
+            if !blocked {
+                self.seen += w;
+            }
+        }
+        self.done = self.done.max(n);
+    }
+}
+
+/// The radical inverse of `j` in base `b` (the `j`-th Halton coordinate).
+fn radical_inverse(mut j: u64, b: u64) -> f64 {
+    let (mut x, mut scale) = (0.0, 1.0 / b as f64);
+    while j > 0 {
+        x += (j % b) as f64 * scale;
+        j /= b;
+        scale /= b as f64;
+    }
+    x
+}
+
+/// The point of polygon `poly` at `(u, v)` in [0, 1)², spread evenly by area, and the
+/// local area density (a quad's bilinear Jacobian relative to its mean; 1 for a triangle
+/// fan, whose triangles are chosen by area).
+fn point_on(poly: &[DVec3], (u, v): (f64, f64)) -> (DVec3, f64) {
+    if poly.len() == 4 {
+        let [p0, p1, p2, p3] = [poly[0], poly[1], poly[2], poly[3]];
+        let p = p0 * ((1.0 - u) * (1.0 - v))
+            + p1 * (u * (1.0 - v))
+            + p2 * (u * v)
+            + p3 * ((1.0 - u) * v);
+        return (p, 1.0);
+    }
+    if poly.len() < 3 {
+        return (DVec3::ZERO, 0.0);
+    }
+    let area = |k: usize| 0.5 * (poly[k] - poly[0]).cross(poly[k + 1] - poly[0]).length();
+    let total: f64 = (1..poly.len() - 1).map(area).sum();
+    if total <= 0.0 {
+        return (poly[0], 0.0);
+    }
+    let mut at = u * total;
+    let mut k = 1;
+    while k + 2 < poly.len() && at > area(k) {
+        at -= area(k);
+        k += 1;
+    }
+    let u = (at / area(k).max(1e-300)).clamp(0.0, 1.0);
+    let r = u.sqrt();
+    let p = poly[0] * (1.0 - r) + poly[k] * (r * (1.0 - v)) + poly[k + 1] * (r * v);
+    (p, 1.0)
+}
+
+/// The point of `src`'s opening at `(s, t, h)` in [0, 1)³: a rectangle or box directly, an
+/// ellipse (or elliptic cylinder, ellipsoid) through the concentric map of the square onto
+/// the disc, spread evenly by area.
+fn point_in_opening(src: &Source, [s, t, h]: [f64; 3]) -> DVec3 {
+    let lum = src.lum;
+    let (l, w) = lum.opening_m;
+    let height = lum.opening_height_m;
+    let (x, y, z) = match lum.opening_kind {
+        OpeningKind::Rectangular => (s - 0.5, t - 0.5, h - 0.5),
+        OpeningKind::Elliptic | OpeningKind::Ellipsoidal => {
+            let (dx, dy) = concentric(s, t);
+            let z = if lum.opening_kind == OpeningKind::Ellipsoidal {
+                (h - 0.5) * (1.0 - dx * dx - dy * dy).max(0.0).sqrt()
+            } else {
+                h - 0.5
+            };
+            (0.5 * dx, 0.5 * dy, z)
+        }
+    };
+    lum.position + lum.rotation * DVec3::new(x * l, y * w, z * height)
+}
+
+/// Shirley and Chiu's concentric map of the square [0, 1)² onto the unit disc.
+fn concentric(s: f64, t: f64) -> (f64, f64) {
+    let (a, b) = (2.0 * s - 1.0, 2.0 * t - 1.0);
+    if a == 0.0 && b == 0.0 {
+        return (0.0, 0.0);
+    }
+    let q = std::f64::consts::FRAC_PI_4;
+    let (r, phi) = if a.abs() > b.abs() {
+        (a, q * (b / a))
+    } else {
+        (b, 2.0 * q - q * (a / b))
+    };
+    (r * phi.cos(), r * phi.sin())
+}
+
+/// Whether any shadow ray between the receiver's extremes (a patch's corners, drawn a
+/// hair toward its centroid) and the opening's rim (the ends of its axes, likewise) gets
+/// through, and whether any is blocked. A shadow edge that crosses the patch separates
+/// its corners even where it slips between the Gauss points (a sliver of light along a
+/// table's edge, 16 % of a floor patch's light in the small room of tests/direct_budget).
+fn probe(geom: &Geometry, src: &Source, receiver: Receiver, rays: &mut u64) -> (bool, bool) {
+    let lum = src.lum;
+    let (l, w) = lum.opening_m;
+    let rim: Vec<DVec3> = if l > 0.0 || w > 0.0 {
+        [(0.5, 0.0), (-0.5, 0.0), (0.0, 0.5), (0.0, -0.5)]
+            .iter()
+            .map(|&(a, b)| {
+                lum.position + lum.rotation * DVec3::new(INSET * a * l, INSET * b * w, 0.0)
+            })
+            .collect()
+    } else {
+        vec![lum.position]
+    };
+    let skip_own;
+    let (points, normal, skip): (Vec<DVec3>, DVec3, &[u32]) = match receiver {
+        Receiver::Patch(i) => {
+            skip_own = [i as u32];
+            let c = geom.centroids[i];
+            let corners = geom.polys[i].iter().map(|&v| c + (v - c) * INSET).collect();
+            (corners, geom.normals[i], &skip_own)
+        }
+        Receiver::Point { at, normal, skip } => (vec![at], normal, skip),
+    };
+    let (mut lit, mut dark) = (false, false);
+    for &p in &points {
+        for &s in &rim {
+            if normal.dot(s - p) <= 0.0 {
+                continue;
+            }
+            *rays += 1;
+            if geom.blocked(s, p, skip) {
+                dark = true;
+            } else {
+                lit = true;
+            }
+            if lit && dark {
+                return (true, true);
+            }
+        }
+    }
+    (lit, dark)
+}
+
+/// How far toward the centre the probe's corners and rim points are drawn, so that a ray
+/// does not run along the edge it starts from.
+const INSET: f64 = 0.98;
