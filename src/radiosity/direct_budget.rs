@@ -30,9 +30,13 @@
 //!   halving the whole pair's sub-source grid, pieces and edge cuts included, where its
 //!   rays disagreed, about a thousand rays per penumbral pair.)
 //!
-//! The patch fluxes then add up to the emitted flux only to within the budget; the
-//! estimate of how far ([`super::Direct::error_lm`], the sum of the budgets spent) is what
-//! the energy balance states as the direct stage's round-off.
+//! The patch fluxes then add up to the emitted flux only to within the budget. What the
+//! energy balance states as the direct stage's round-off ([`super::Direct::error_lm`]) is
+//! the budget's contract, τ of each patch's flux, summed (or the budget a patch spent,
+//! where smaller). It is a stated figure, not a proven bound: the allocation weighs a
+//! grazing pair by a twentieth of its bound, so a patch near a luminaire may be handed
+//! more; the sum of the budgets handed out counted those bounds and stated six times the
+//! emitted flux on the office at τ = 0.1.
 
 use glam::DVec3;
 use rayon::prelude::*;
@@ -286,7 +290,7 @@ pub(super) fn allocate(items: &[Contribution], tol: f64) -> (Vec<Share>, f64) {
     (shares, spent)
 }
 
-/// What patch `i` receives, and the error budget it spent, lm.
+/// What patch `i` receives, and its stated error, lm (see the module documentation).
 fn gather(geom: &Geometry, i: usize, sources: &[Source], tol: f64) -> (Gathered, f64) {
     let mut out = Gathered::default();
     if geom.polys[i].len() < 3 {
@@ -322,7 +326,8 @@ fn gather(geom: &Geometry, i: usize, sources: &[Source], tol: f64) -> (Gathered,
             Share::Within(eps) => pair_flux(geom, i, &sources[p.lum], p, eps, &mut out),
         }
     }
-    (out, spent)
+    let stated = spent.min(tol * out.flux_lm.abs());
+    (out, stated)
 }
 
 /// How far a pair's pieces may be split.
