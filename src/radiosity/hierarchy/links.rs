@@ -5,17 +5,19 @@
 //! kernel and visibility as the dense matrix); otherwise the pair is *linked* at this level
 //! when both of these hold, and split (the larger node, by radius) when not:
 //!
-//! * the nodes are small against their distance: `s = (R_p + R_q) / r < S_MAX`, and neither
-//!   straddles the other's plane;
+//! * the nodes are small against their distance: `s = (R_p + R_q) / r < S_MAX`;
 //! * the flux the link carries, times its expected relative error, is small: with
 //!   `F_pq = G / A_p` and radiosity estimates `b` (direct exitance plus the closed-room
-//!   ambient level), `max(F_pq b_q, F_qp b_p) (s² + u) < τ H_ref`, where `u` is what the
+//!   ambient level), `max(F_pq b_q, F_qp b_p) (s² + u) < τ H_ref` (a leaf's radius counts
+//!   less in `s`, see `kernel_error_scale`), where `u` is what the
 //!   visibility rays leave unsure (0 with no occluder near the pair; `min(v, 1 − v)` for a
 //!   pair partly shadowed, `v` being the fraction of four rays that get through; 1/5 when
 //!   all four agree, since a small occluder can slip between them) and `H_ref` the mean
 //!   irradiance of the room. This is the "BF refinement" of hierarchical
 //!   radiosity: bright, near or partly hidden transfers go down to patches, dim far ones
 //!   stay at large nodes.
+//! * a pair where one node straddles the other's plane is held to a bound on its whole
+//!   transfer instead (`straddling`): most of those are far apart and grazing.
 //!
 //! Each pair of patches is covered by exactly one link (refinement partitions the product
 //! of the two trees), and a link serves both directions with one coupling `G = A_p F_pq`,
@@ -164,17 +166,17 @@ fn step(
     }
 }
 
-/// Signs of `n·(v − c)` over the corners of `node` (its patch's polygon for a leaf, its
-/// bounding box otherwise): (any clearly in front, any clearly behind).
-fn sides(geom: &Geometry, tree: &Tree, plane: &Node, k: u32) -> (bool, bool) {
+/// Heights `n·(v − c)` of the corners of `node` (its patch's polygon for a leaf, its
+/// bounding box otherwise) over `plane`: the largest, and whether any is clearly behind.
+fn sides(geom: &Geometry, tree: &Tree, plane: &Node, k: u32) -> (f64, bool) {
     let node = &tree.nodes[k as usize];
     let eps = 1e-12 * geom.scene_size_m.max(1e-300);
     let (c, n) = (plane.centroid, plane.normal);
-    let mut front = false;
+    let mut top = f64::NEG_INFINITY;
     let mut back = false;
     let mut see = |v: DVec3| {
         let d = n.dot(v - c);
-        front |= d > eps;
+        top = top.max(d);
         back |= d < -eps;
     };
     if node.is_leaf() {
@@ -186,7 +188,7 @@ fn sides(geom: &Geometry, tree: &Tree, plane: &Node, k: u32) -> (bool, bool) {
             see(v);
         }
     }
-    (front, back)
+    (top, back)
 }
 
 fn assess(
@@ -198,23 +200,28 @@ fn assess(
     work: &mut PairWork,
 ) -> Verdict {
     let (np, nq) = (&tree.nodes[p as usize], &tree.nodes[q as usize]);
-    let (q_front, q_back) = sides(geom, tree, np, q);
-    let (p_front, p_back) = sides(geom, tree, nq, p);
-    if !q_front || !p_front {
+    let eps = 1e-12 * geom.scene_size_m.max(1e-300);
+    let (q_top, q_back) = sides(geom, tree, np, q);
+    let (p_top, p_back) = sides(geom, tree, nq, p);
+    if q_top <= eps || p_top <= eps {
         return Verdict::Culled;
     }
     let d = nq.centroid - np.centroid;
     let r = d.length();
     let s = (np.radius_m + nq.radius_m) / r;
     // `s` is NaN for coincident centroids: that too must split.
-    if q_back || p_back || s.is_nan() || s >= S_MAX {
+    if s.is_nan() || s >= S_MAX {
         return Verdict::Split;
+    }
+    let budget = oracle.tolerance * oracle.h_ref;
+    if q_back || p_back {
+        return straddling(tree, oracle, p, q, (p_top, q_top), r, budget, work);
     }
     work.pairs += 1;
     let (g, slope) = node_kernel(tree.points_of(p), np.normal, tree.points_of(q), nq.normal);
     let carried =
         (g / np.area_m2 * oracle.b_est[q as usize]).max(g / nq.area_m2 * oracle.b_est[p as usize]);
-    let budget = oracle.tolerance * oracle.h_ref;
+    let s = kernel_error_scale(np, nq, r);
     if carried * s * s >= budget {
         return Verdict::Split;
     }
@@ -231,6 +238,60 @@ fn assess(
         return Verdict::Split;
     }
     Verdict::Link(g * v, slope * v)
+}
+
+/// A pair where one node reaches behind the other's plane (a floor node that a table
+/// leg's side plane cuts). The four-point kernel sees a kink there, so its value is not
+/// trusted; what is trusted is a bound on the whole transfer: with `h` the height of the
+/// other node above a node's plane and `r₀ = r − R_p − R_q` the nearest the two can come,
+/// `cos ≤ h / r₀` at each end and `G ≤ A_p A_q cos_p cos_q / (π r₀²)`. Where that bound
+/// carries less than the budget the pair is linked at the quadrature's value without its
+/// slope (the truth and the link both lie in `[0, bound]`, and a slope extrapolated across
+/// the kink would push negative light to the far side); otherwise it splits. Splitting
+/// such pairs outright, as before, cut the floor down to single patches along the plane of
+/// every vertical furniture face, the room's whole length.
+#[allow(clippy::too_many_arguments)]
+fn straddling(
+    tree: &Tree,
+    oracle: &Oracle,
+    p: u32,
+    q: u32,
+    (p_top, q_top): (f64, f64),
+    r: f64,
+    budget: f64,
+    work: &mut PairWork,
+) -> Verdict {
+    let (np, nq) = (&tree.nodes[p as usize], &tree.nodes[q as usize]);
+    let r0 = r - np.radius_m - nq.radius_m;
+    let cos_p = (q_top / r0).min(1.0);
+    let cos_q = (p_top / r0).min(1.0);
+    let bound = np.area_m2 * nq.area_m2 * cos_p * cos_q / (std::f64::consts::PI * r0 * r0);
+    let carried = (bound / np.area_m2 * oracle.b_est[q as usize])
+        .max(bound / nq.area_m2 * oracle.b_est[p as usize]);
+    if carried >= budget {
+        return Verdict::Split;
+    }
+    work.pairs += 1;
+    let (g, _) = node_kernel(tree.points_of(p), np.normal, tree.points_of(q), nq.normal);
+    Verdict::Link(g, DVec3::ZERO)
+}
+
+/// The link's relative kernel error is `s²` with `s` this: `(R_p + R_q) / r` between two
+/// inner nodes, where the push and pull carry the light across each node to first order
+/// only; a leaf's patch is one exitance and one irradiance, so only the quadrature of its
+/// four points errs there, by `(R / r)³` (degree 3 is exact on a rectangle, 2 on any
+/// convex patch), and it counts as a node of radius `R √(R / r)`. Without this a small
+/// patch (a table leg's side) drove every floor node near it down to single patches,
+/// though splitting the floor could not shrink the leaf's own `R / r`.
+fn kernel_error_scale(np: &Node, nq: &Node, r: f64) -> f64 {
+    let eff = |n: &Node| {
+        if n.is_leaf() {
+            n.radius_m * (n.radius_m / r).sqrt()
+        } else {
+            n.radius_m
+        }
+    };
+    (eff(np) + eff(nq)) / r
 }
 
 /// What `rays` visibility rays with open fraction `v` leave unsure: nothing without rays,
