@@ -16,6 +16,7 @@ mod formats_ies;
 mod formats_ldt;
 mod hdr;
 mod hierarchy;
+mod hierarchy_links;
 mod mesh;
 mod one_helper;
 mod photometry;
