@@ -93,12 +93,32 @@ pub fn reflected_at(
             stack.push(node.children[1]);
             stack.push(node.children[0]);
         };
-        if straddles || s.is_nan() || s >= S_MAX {
+        if s.is_nan() || s >= S_MAX {
             split(&mut stack);
             continue;
         }
         let (g, slope) = node_kernel(&[(p, 1.0)], normal, tree.points_of(k), node.normal);
         let a = node.area_m2.max(1e-300);
+        if straddles {
+            // As between nodes (`links::straddling`): the node reaches behind the point's
+            // plane, so only a bound on all it can send is trusted, `cos ≤ h / r₀` at
+            // both ends with `r₀ = r − R`; below the budget it is taken at the
+            // quadrature's value, without the slope that would cross the kink.
+            let r0 = r - node.radius_m;
+            let top = corners
+                .iter()
+                .map(|c| normal.dot(*c - p))
+                .fold(0.0, f64::max);
+            let cos_p = (top / r0).min(1.0);
+            let cos_n = (node.normal.dot(p - node.centroid) / r0).min(1.0);
+            let bound = cos_p * cos_n / (std::f64::consts::PI * r0 * r0) * ex.flux[k as usize];
+            if bound >= budget {
+                split(&mut stack);
+            } else {
+                e += g * ex.flux[k as usize] / a;
+            }
+            continue;
+        }
         let carried = g * ex.flux[k as usize] / a;
         if carried * s * s >= budget {
             split(&mut stack);
