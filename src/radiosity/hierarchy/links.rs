@@ -13,7 +13,8 @@
 //!   visibility rays leave unsure (0 with no occluder near the pair; `min(v, 1 − v)` for a
 //!   pair partly shadowed, `v` being the fraction of four rays that get through; 1/5 when
 //!   all four agree, since a small occluder can slip between them) and `H_ref` the mean
-//!   irradiance of the room. This is the "BF refinement" of hierarchical
+//!   irradiance of the room; no ray is cast where even `u = 1` meets the budget. This is
+//!   the "BF refinement" of hierarchical
 //!   radiosity: bright, near or partly hidden transfers go down to patches, dim far ones
 //!   stay at large nodes.
 //! * a pair where one node straddles the other's plane is held to a bound on its whole
@@ -224,6 +225,11 @@ fn assess(
     let s = kernel_error_scale(np, nq, r);
     if carried * s * s >= budget {
         return Verdict::Split;
+    }
+    if carried * (s * s + 1.0) < budget {
+        // Even wholly hidden, the pair would err by less than the budget: no ray can
+        // change the verdict, so none is cast (the link takes the open kernel).
+        return Verdict::Link(g, slope);
     }
     let (v, rays) = visibility(geom, tree, p, q);
     if rays > 0 {
