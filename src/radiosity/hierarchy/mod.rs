@@ -53,6 +53,34 @@ const OMEGA: f64 = 0.7;
 /// See [`OMEGA`].
 const MOMENTUM: f64 = 0.2;
 
+/// One link as its node's row sees it: 24 bytes (40 with an f64 slope, and the office's
+/// 1.7 M links fill two rows each). The slope is a first-order correction, so f32's
+/// relative 6e-8 is far below any tolerance; the coupling stays f64, as the dense
+/// matrix's entries it becomes at τ = 0.
+#[derive(Debug, Clone, Copy)]
+struct RowEntry {
+    /// Coupling G, m^2.
+    g_m2: f64,
+    /// Slope toward the other node, m, signed for this row's node receiving.
+    slope_m: [f32; 3],
+    /// The other node.
+    other: u32,
+}
+
+impl RowEntry {
+    fn new(other: u32, g_m2: f64, slope: DVec3) -> Self {
+        RowEntry {
+            g_m2,
+            slope_m: slope.as_vec3().to_array(),
+            other,
+        }
+    }
+
+    fn slope(&self) -> DVec3 {
+        DVec3::from(self.slope_m.map(f64::from))
+    }
+}
+
 /// The tree, and the links as rows: for every node, the nodes it exchanges light with.
 #[derive(Debug, Clone)]
 pub struct Hierarchy {
@@ -60,9 +88,8 @@ pub struct Hierarchy {
     pub tree: Tree,
     /// Row starts into `row_entries`, one per node plus one.
     row_start: Vec<u32>,
-    /// (other node, coupling G in m^2, slope toward the other node in m), rows in link
-    /// order; a row's slope is signed for its own node receiving.
-    row_entries: Vec<(u32, f64, DVec3)>,
+    /// The rows' entries, in link order.
+    row_entries: Vec<RowEntry>,
     /// Number of links (each counted once, though stored in two rows).
     pub links: u64,
     /// Per patch, the symmetric scaling `d` that holds the row sums of `D Ĝ D` to the
@@ -98,14 +125,14 @@ impl Hierarchy {
             .map(|&(p, q)| links::refine(geom, &tree, &oracle, p, q))
             .collect();
         let mut work = PairWork::default();
-        let mut all = Vec::new();
-        for (l, w) in parts {
-            all.extend(l);
-            work.add(&w);
+        for (_, w) in &parts {
+            work.add(w);
         }
+        // Straight from the pairs' lists into the rows, in the same order (no third copy).
+        let all = || parts.iter().flat_map(|(l, _)| l.iter());
         let nodes = tree.nodes.len();
         let mut count = vec![0u32; nodes + 1];
-        for l in &all {
+        for l in all() {
             count[l.p as usize + 1] += 1;
             count[l.q as usize + 1] += 1;
         }
@@ -114,15 +141,16 @@ impl Hierarchy {
         }
         let row_start = count.clone();
         let mut fill = count;
-        let mut row_entries = vec![(0u32, 0.0, DVec3::ZERO); 2 * all.len()];
-        for l in &all {
-            row_entries[fill[l.p as usize] as usize] = (l.q, l.g_m2, l.slope_m);
+        let links = all().count() as u64;
+        let mut row_entries = vec![RowEntry::new(0, 0.0, DVec3::ZERO); 2 * links as usize];
+        for l in all() {
+            row_entries[fill[l.p as usize] as usize] = RowEntry::new(l.q, l.g_m2, l.slope_m);
             fill[l.p as usize] += 1;
             // Seen from q, d points the other way and the kernel's gradient flips.
-            row_entries[fill[l.q as usize] as usize] = (l.p, l.g_m2, -l.slope_m);
+            row_entries[fill[l.q as usize] as usize] = RowEntry::new(l.p, l.g_m2, -l.slope_m);
             fill[l.q as usize] += 1;
         }
-        let links = all.len() as u64;
+        drop(parts);
         let mut h = Hierarchy {
             tree,
             row_start,
@@ -312,8 +340,8 @@ impl Hierarchy {
                 let (s, e) = (self.row_start[k] as usize, self.row_start[k + 1] as usize);
                 let mut h = [0.0; N];
                 let mut grad = [DVec3::ZERO; N];
-                for &(other, g, slope) in &self.row_entries[s..e] {
-                    let o = other as usize;
+                for entry in &self.row_entries[s..e] {
+                    let (o, g, slope) = (entry.other as usize, entry.g_m2, entry.slope());
                     let inv = 1.0 / nodes[o].area_m2.max(1e-300);
                     for ch in 0..N {
                         h[ch] += (g * flux[o][ch] + slope.dot(moment[o][ch])) * inv;
