@@ -2,7 +2,7 @@
 //! openings, determinism and work counts.
 
 use candela::mesh::Mesh;
-use candela::radiosity::hierarchy::{DEFAULT_TOLERANCE, Hierarchy};
+use candela::radiosity::hierarchy::{DEFAULT_TOLERANCE, Hierarchy, closure_stop};
 use candela::radiosity::result::luminous;
 use candela::radiosity::stop::StopReason;
 use candela::radiosity::transport::Coupling;
@@ -66,10 +66,13 @@ fn closure_is_held_in_a_closed_room() {
         "{}",
         h.closure_gap
     );
-    // ...and the symmetric scaling puts every one back to 1.
+    // ...and the symmetric scaling puts every one back to 1, within the stop that keeps
+    // the closure to a tenth of the links' budget (1e-4 here, at ρ = 0.5).
+    let stop = closure_stop(&rho_of(&m), DEFAULT_TOLERANCE);
+    assert!(stop <= 1e-4 && stop * 10.0 < h.closure_gap, "{stop}");
     let sums = h.gather(&vec![[1.0; 3]; g.len()]);
     for (s, a) in sums.iter().zip(&g.areas_m2) {
-        assert!((s[0] / a - 1.0).abs() < 1e-9, "{}", s[0] / a);
+        assert!((s[0] / a - 1.0).abs() <= stop, "{}", s[0] / a);
     }
     // Far fewer links than the dense matrix has pairs.
     let pairs = (g.len() * (g.len() - 1) / 2) as u64;

@@ -160,7 +160,7 @@ impl Hierarchy {
             closure_gap: 0.0,
         };
         if let Some(openings) = &geom.enclosure {
-            h.hold_closure(geom, openings);
+            h.hold_closure(geom, openings, closure_stop(rho, tolerance));
         }
         (h, work)
     }
@@ -171,7 +171,7 @@ impl Hierarchy {
     /// ρ/(1 − ρ) (by 100 at ρ = 0.99); a closed room must neither gain nor lose light.
     /// Symmetric Sinkhorn–Knopp iteration `d ← d √(target / (d ∘ Ĝ d))` from `d = 1`,
     /// accelerated ([`OMEGA`]).
-    fn hold_closure(&mut self, geom: &Geometry, openings: &[Vec<glam::DVec3>]) {
+    fn hold_closure(&mut self, geom: &Geometry, openings: &[Vec<glam::DVec3>], stop: f64) {
         let n = geom.len();
         let target = closure_targets(geom, openings);
         let ones = vec![[1.0; 3]; n];
@@ -207,7 +207,7 @@ impl Hierarchy {
             if worst < best.0 {
                 best = (worst, d.clone());
             }
-            if worst < 1e-12 {
+            if worst < stop {
                 break;
             }
             for i in 0..n {
@@ -220,6 +220,20 @@ impl Hierarchy {
             }
         }
         self.scale = Some(best.1);
+    }
+}
+
+/// Where the closure scaling stops: every held row sum within this relative distance of
+/// its target. A row sum off by `δ` changes a room's exitance by about `δ ρ / (1 − ρ)`,
+/// so `δ < 0.1 τ (1 − ρ) / ρ` at the brightest reflectance keeps that to a tenth of the
+/// links' own budget (1e-12, the floor, at τ = 0). To 1e-12 always, the office of issue
+/// 9 took 105 sweeps and more than half of its interreflection stage.
+pub fn closure_stop(rho: &[[f64; 3]], tolerance: f64) -> f64 {
+    let rho_max = rho.iter().map(luminous).fold(0.0, f64::max).min(0.999);
+    if rho_max > 0.0 {
+        (0.1 * tolerance * (1.0 - rho_max) / rho_max).max(1e-12)
+    } else {
+        1e-12
     }
 }
 
