@@ -65,11 +65,11 @@ fn solve_with(g: &Geometry, m: &Mesh, lum: &Luminaire, solver: Solver) -> Radios
 /// direct part is the same in both).
 fn reflected_l1(a: &Radiosity, b: &Radiosity, areas: &[f64]) -> f64 {
     let (mut num, mut den) = (0.0, 0.0);
-    for i in 0..areas.len() {
+    for (i, area) in areas.iter().enumerate() {
         let x = luminous(&a.exitance[i]) - luminous(&a.direct_exitance[i]);
         let y = luminous(&b.exitance[i]) - luminous(&b.direct_exitance[i]);
-        num += (x - y).abs() * areas[i];
-        den += y.abs() * areas[i];
+        num += (x - y).abs() * area;
+        den += y.abs() * area;
     }
     num / den
 }
