@@ -19,6 +19,7 @@ pub mod geometry;
 pub mod grid;
 pub mod hierarchy;
 pub mod luminaire;
+pub mod monte_carlo;
 pub mod result;
 pub mod solve;
 pub mod stop;

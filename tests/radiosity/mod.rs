@@ -17,6 +17,7 @@ use glam::{DMat3, DVec3};
 mod direct_stage;
 mod form_factors;
 mod interreflection;
+mod monte_carlo;
 mod profile;
 mod robustness;
 
