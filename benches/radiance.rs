@@ -3,7 +3,7 @@
 //!
 //! `cargo bench --bench radiance -- [CASE...] [--n N] [--solver auto|cg|hierarchical|progressive]
 //! [--patch M] [--refine D] [--stop RULE] [--coarse] [--bounces N] [--ad N] [--seed K]
-//! [--fresh]`
+//! [--fresh] [--paths N] [--mc-seed K]`
 //!
 //! `--ad N` replaces the quality's `-ad`. `--seed K` moves rtrace's random sequence by K
 //! warm-up rays (rtrace has no seed option; its reruns are not bit-identical either), for
@@ -19,6 +19,14 @@
 //! can be bisected against one expensive run. Per point, both engines' values go to
 //! `target/radiance/bench_CASE/points.csv`.
 //!
+//! The third answer, `mc`, is candela's own scene (the same patches, reflectances and point
+//! luminaires) by Monte Carlo path tracing (`radiosity::monte_carlo`), `--paths N` per
+//! point (default 4096) from seed `--mc-seed K`: unbiased, so it settles which engine is
+//! right to its stated standard error (`mc se %`, of the mean). `c-mc` and `r-mc` are
+//! candela's and Radiance's interreflected part against it, `cRMS` candela's per-point RMS
+//! against it with the MC noise taken out in quadrature (`mcRMS`, the per-point standard
+//! error's RMS, is that noise).
+//!
 //! CASE is a name of `Case` (`FurnishedOffice`, ...); default every case. `--coarse` uses the
 //! tests' Radiance settings instead of `-ab 8 -ad 2048 -aa 0 -lw 1e-5`. Radiance's
 //! interreflected part is its total minus its `-ab 0` run. Targets (issue 15): every row
@@ -32,8 +40,11 @@ mod common;
 use std::time::Instant;
 
 use candela::radiosity::Solver;
+use candela::radiosity::monte_carlo::{PathOptions, PointEstimate};
 use common::Case;
-use common::{COARSE, CandelaRun, DIRECT, FINE, Radiance, candela_grids, export, mean};
+use common::{
+    COARSE, CandelaRun, DIRECT, FINE, Radiance, candela_grids, export, mean, monte_carlo_grids,
+};
 
 struct Args {
     cases: Vec<Case>,
@@ -43,6 +54,7 @@ struct Args {
     fresh: bool,
     seed: usize,
     ad: Option<String>,
+    mc: PathOptions,
 }
 
 fn parse() -> Args {
@@ -54,6 +66,10 @@ fn parse() -> Args {
         fresh: false,
         seed: 0,
         ad: None,
+        mc: PathOptions {
+            paths_per_point: 4096,
+            ..Default::default()
+        },
     };
     let mut it = std::env::args().skip(1);
     while let Some(x) = it.next() {
@@ -68,6 +84,8 @@ fn parse() -> Args {
             "--fresh" => a.fresh = true,
             "--seed" => a.seed = val().parse().unwrap(),
             "--ad" => a.ad = Some(val()),
+            "--paths" => a.mc.paths_per_point = val().parse().unwrap(),
+            "--mc-seed" => a.mc.seed = val().parse().unwrap(),
             "--bounces" => a.run.bounces = Some(val().parse().unwrap()),
             "--solver" => {
                 a.run.solver = match val().as_str() {
@@ -108,21 +126,7 @@ fn main() {
         let k = quality.iter().position(|o| *o == "-ad").unwrap();
         quality[k + 1] = ad;
     }
-    println!(
-        "{:<38} {:>7} {:>9} {:>9} {:>8} {:>9} {:>9} {:>8} {:>7} {:>7} {:>7} {:>7}",
-        "scene",
-        "patches",
-        "dir cand",
-        "dir rad",
-        "dir %",
-        "ind cand",
-        "ind rad",
-        "ind %",
-        "RMS %",
-        "cand s",
-        "rad s",
-        "tot %"
-    );
+    header();
     for case in &args.cases {
         let dir = common::work_dir(&format!("bench_{case:?}"));
         let scene = case.scene(&dir, args.n);
@@ -130,6 +134,9 @@ fn main() {
         let t = Instant::now();
         let (grids, patches) = candela_grids(&scene, &args.run);
         let cand_s = t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let mc = monte_carlo_grids(&scene, &args.mc);
+        let mc_s = t.elapsed().as_secs_f64();
         let key = format!(
             "{case:?}_n{}_{}{}{}{}",
             args.n,
@@ -147,58 +154,108 @@ fn main() {
         );
         let (reference, rad_s) = radiance_reference(&rad, &dir, &scene, &quality, &key, &args);
         let mut all = Sums::default();
-        let mut csv =
-            String::from("grid,x_m,y_m,z_m,cand_direct_lx,cand_lx,rad_direct_lx,rad_lx\n");
+        let mut csv = String::from(
+            "grid,x_m,y_m,z_m,cand_direct_lx,cand_lx,rad_direct_lx,rad_lx,mc_direct_lx,mc_reflected_lx,mc_se_lx\n",
+        );
         let mut per_grid = Vec::new();
-        for ((g, values), (d, tot)) in scene.grids.iter().zip(&grids).zip(&reference) {
+        for (((g, values), (d, tot)), m) in scene.grids.iter().zip(&grids).zip(&reference).zip(&mc)
+        {
             let mut sums = Sums::default();
             for (k, v) in values.iter().enumerate() {
                 if v.inside {
                     continue;
                 }
-                sums.add(v.direct_lux, v.lux, d[k], tot[k]);
-                all.add(v.direct_lux, v.lux, d[k], tot[k]);
+                sums.add(v.direct_lux, v.lux, d[k], tot[k], &m[k]);
+                all.add(v.direct_lux, v.lux, d[k], tot[k], &m[k]);
                 let p = v.position;
                 csv.push_str(&format!(
-                    "{},{},{},{},{},{},{},{}\n",
-                    g.name, p.x, p.y, p.z, v.direct_lux, v.lux, d[k], tot[k]
+                    "{},{},{},{},{},{},{},{},{},{},{}\n",
+                    g.name,
+                    p.x,
+                    p.y,
+                    p.z,
+                    v.direct_lux,
+                    v.lux,
+                    d[k],
+                    tot[k],
+                    m[k].direct_lux,
+                    m[k].reflected_lux,
+                    m[k].std_error_lx
                 ));
             }
             per_grid.push((format!("    {}", g.name), sums));
         }
         std::fs::write(dir.join("points.csv"), csv).unwrap();
-        row(case.label(), patches, &all, cand_s, rad_s);
+        row(case.label(), patches, &all, [cand_s, rad_s, mc_s]);
         for (name, sums) in &per_grid {
-            row(name, patches, sums, f64::NAN, f64::NAN);
+            row(name, patches, sums, [f64::NAN; 3]);
         }
     }
 }
 
-/// Both engines' per-point values over some points.
+fn header() {
+    println!(
+        "{:<36} {:>6} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>6} {:>7} {:>7} {:>7} {:>6} {:>6} {:>6} {:>6} {:>6} {:>6}",
+        "scene",
+        "patch",
+        "dir cand",
+        "dir rad",
+        "dir %",
+        "ind cand",
+        "ind rad",
+        "ind mc",
+        "se %",
+        "c-mc %",
+        "r-mc %",
+        "c-r %",
+        "RMS %",
+        "cRMS %",
+        "mcRMS",
+        "cand s",
+        "rad s",
+        "mc s"
+    );
+}
+
+/// The three answers' per-point values over some points.
 #[derive(Default)]
 struct Sums {
     cd: Vec<f64>,
     ci: Vec<f64>,
     rd: Vec<f64>,
     ri: Vec<f64>,
+    mi: Vec<f64>,
+    mse2: Vec<f64>,
+    /// candela's total against Radiance's, relative, squared.
     rel2: Vec<f64>,
+    /// candela's total against the Monte Carlo total, relative, squared.
+    rel2_mc: Vec<f64>,
+    /// The Monte Carlo standard error relative to its total, squared.
+    noise2_mc: Vec<f64>,
 }
 
 impl Sums {
-    fn add(&mut self, c_direct: f64, c_total: f64, r_direct: f64, r_total: f64) {
-        self.cd.push(c_direct);
-        self.ci.push(c_total - c_direct);
-        self.rd.push(r_direct);
-        self.ri.push(r_total - r_direct);
-        self.rel2.push(((c_total - r_total) / r_total).powi(2));
+    fn add(&mut self, c_dir: f64, c_tot: f64, r_dir: f64, r_tot: f64, m: &PointEstimate) {
+        self.cd.push(c_dir);
+        self.ci.push(c_tot - c_dir);
+        self.rd.push(r_dir);
+        self.ri.push(r_tot - r_dir);
+        self.mi.push(m.reflected_lux);
+        self.mse2.push(m.std_error_lx.powi(2));
+        self.rel2.push(((c_tot - r_tot) / r_tot).powi(2));
+        let m_tot = m.direct_lux + m.reflected_lux;
+        self.rel2_mc.push(((c_tot - m_tot) / m_tot).powi(2));
+        self.noise2_mc.push((m.std_error_lx / m_tot).powi(2));
     }
 }
 
-fn row(label: &str, patches: usize, s: &Sums, cand_s: f64, rad_s: f64) {
-    let tot_c = mean(&s.cd) + mean(&s.ci);
-    let tot_r = mean(&s.rd) + mean(&s.ri);
+/// One row; `secs` are candela's, Radiance's and the Monte Carlo's seconds.
+fn row(label: &str, patches: usize, s: &Sums, secs: [f64; 3]) {
+    let mc = mean(&s.mi);
+    let mc_se = s.mse2.iter().sum::<f64>().sqrt() / s.mi.len().max(1) as f64;
+    let c_rms = (mean(&s.rel2_mc) - mean(&s.noise2_mc)).max(0.0).sqrt();
     println!(
-        "{:<38} {:>7} {:>9.3} {:>9.3} {:>+8.3} {:>9.3} {:>9.3} {:>+8.3} {:>7.3} {:>7.1} {:>7.1} {:>+7.3}",
+        "{:<36} {:>6} {:>8.3} {:>8.3} {:>+8.3} {:>8.3} {:>8.3} {:>8.3} {:>6.3} {:>+7.3} {:>+7.3} {:>+7.3} {:>6.3} {:>6.3} {:>6.3} {:>6.1} {:>6.1} {:>6.1}",
         label,
         patches,
         mean(&s.cd),
@@ -206,11 +263,17 @@ fn row(label: &str, patches: usize, s: &Sums, cand_s: f64, rad_s: f64) {
         pct(mean(&s.cd), mean(&s.rd)),
         mean(&s.ci),
         mean(&s.ri),
+        mc,
+        100.0 * mc_se / mc,
+        pct(mean(&s.ci), mc),
+        pct(mean(&s.ri), mc),
         pct(mean(&s.ci), mean(&s.ri)),
         100.0 * mean(&s.rel2).sqrt(),
-        cand_s,
-        rad_s,
-        pct(tot_c, tot_r)
+        100.0 * c_rms,
+        100.0 * mean(&s.noise2_mc).sqrt(),
+        secs[0],
+        secs[1],
+        secs[2],
     );
 }
 

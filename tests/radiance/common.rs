@@ -7,10 +7,12 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::Arc;
 
+use candela::mesh::Mesh;
 use candela::photometry::{Distribution, LuminaireInfo, Symmetry, dump};
 use candela::radiance::{ExportOptions, export_scene, lux_of_rgb};
 use candela::radiosity::direct::illuminance_at;
 use candela::radiosity::grid::{GridValue, illuminance_with, inside_solid};
+use candela::radiosity::monte_carlo::{PathOptions, PathTracer, PointEstimate};
 use candela::radiosity::{
     Geometry, Luminaire, Radiosity, SolveOptions, Solver, StopRule, direct, solve,
 };
@@ -444,8 +446,9 @@ impl Default for CandelaRun {
     }
 }
 
-/// candela's grids (in the scene's order) with every luminaire a point, and the patch count.
-pub fn candela_grids(scene: &Scene, run: &CandelaRun) -> (Vec<Vec<GridValue>>, usize) {
+/// The scene with `run`'s mesh settings, its luminaires as points, candela's mesh of it
+/// and the geometry the transport sees.
+pub fn prepare(scene: &Scene, run: &CandelaRun) -> (Scene, Vec<Luminaire>, Mesh, Geometry) {
     let mut scene = scene.clone();
     if let Some(p) = run.patch_size_m {
         let depth = scene.mesh.refine_depth;
@@ -462,6 +465,12 @@ pub fn candela_grids(scene: &Scene, run: &CandelaRun) -> (Vec<Vec<GridValue>>, u
     }
     let mesh = candela::pipeline::mesh_stage::mesh_scene(&scene, &lums, &extra).unwrap();
     let geom = candela::pipeline::mesh_stage::enclosed(Geometry::new(&mesh, &extra), &scene);
+    (scene, lums, mesh, geom)
+}
+
+/// candela's grids (in the scene's order) with every luminaire a point, and the patch count.
+pub fn candela_grids(scene: &Scene, run: &CandelaRun) -> (Vec<Vec<GridValue>>, usize) {
+    let (scene, lums, mesh, geom) = prepare(scene, run);
     if run.direct_only {
         let grids = scene
             .grids
@@ -512,6 +521,19 @@ pub fn candela_grids(scene: &Scene, run: &CandelaRun) -> (Vec<Vec<GridValue>>, u
         })
         .collect();
     (grids, geom.len())
+}
+
+/// The Monte Carlo reference ([`candela::radiosity::monte_carlo`]) on the scene candela
+/// meshes (every luminaire a point), per grid in the scene's order.
+pub fn monte_carlo_grids(scene: &Scene, opts: &PathOptions) -> Vec<Vec<PointEstimate>> {
+    let (scene, lums, mesh, geom) = prepare(scene, &CandelaRun::default());
+    let rho: Vec<[f64; 3]> = mesh.patches.iter().map(|p| p.reflectance).collect();
+    let tracer = PathTracer::new(&geom, &rho, &lums);
+    scene
+        .grids
+        .iter()
+        .map(|g| tracer.estimate_grid(&g.points(), g.normal(), opts))
+        .collect()
 }
 
 /// The patches' radiosity with light reflected at most `bounces` times: `B_1 = ρ E`, then
