@@ -252,11 +252,15 @@ pub enum Case {
     /// (x = 4.5, 7.5) and rows, as issue 15's office had them: sources and receivers share
     /// x and y with the furniture's patch edges (a chair seat's middle edge, a desk's).
     AlignedOffice,
+    /// The furnished office reduced for a debug-build test: 6 x 4.5 x 2.8 m, four rotated
+    /// downlights and the asymmetric luminaire, two desks under downlights and their
+    /// chairs.
+    SmallFurnished,
 }
 
 impl Case {
     /// Every case, in the table's order.
-    pub const ALL: [Case; 8] = [
+    pub const ALL: [Case; 9] = [
         Case::EmptyRoom,
         Case::Block,
         Case::Plate,
@@ -265,6 +269,7 @@ impl Case {
         Case::Office,
         Case::FurnishedOffice,
         Case::AlignedOffice,
+        Case::SmallFurnished,
     ];
 
     /// The table's row label.
@@ -278,6 +283,7 @@ impl Case {
             Case::Office => "  16 luminaires, no furniture",
             Case::FurnishedOffice => "  16 luminaires, 6 desks, 6 chairs",
             Case::AlignedOffice => "  the same, under the luminaires",
+            Case::SmallFurnished => "6x4.5x2.8 m, 5 luminaires, 2 desks",
         }
     }
 
@@ -291,10 +297,10 @@ impl Case {
     /// The scene file's text, with files written into `dir`; grids of `n x n` points on
     /// the work plane (0.8 m) and on the x = 0 wall (1 mm off it).
     pub fn toml(self, dir: &Path, n: u32) -> String {
-        let size = if self.office() {
-            [12.0, 9.0, 2.8]
-        } else {
-            [6.0, 6.0, 3.0]
+        let size = match self {
+            Case::SmallFurnished => [6.0, 4.5, 2.8],
+            _ if self.office() => [12.0, 9.0, 2.8],
+            _ => [6.0, 6.0, 3.0],
         };
         let mut s = format!(
             "[room]\nsize = [{}, {}, {}]\nreflectance = {{ floor = 0.2, walls = 0.5, ceiling = 0.8 }}\n\n",
@@ -312,7 +318,17 @@ impl Case {
                 p[0], p[1], p[2]
             )
         };
-        if !self.office() {
+        if self == Case::SmallFurnished {
+            let downlight = fixture("corpus/ldt/eulumdat-luminance__sample_01_isym1.ldt");
+            let asym = fixture("corpus/ies/cu-calc__3_Deliver_indoor_asym360.IES");
+            for (k, (x, y)) in [(1.5, 1.5), (4.5, 1.5), (1.5, 3.3), (4.5, 3.3)]
+                .into_iter()
+                .enumerate()
+            {
+                s.push_str(&lum(&downlight, [x, y, 2.75], 15.0 * k as f64));
+            }
+            s.push_str(&lum(&asym, [5.5, 2.25, 2.7], 90.0));
+        } else if !self.office() {
             s.push_str(&lum(&isotropic(dir, 1000.0), [3.0, 3.0, 2.5], 0.0));
         }
         match self {
@@ -368,6 +384,7 @@ impl Case {
                 (6.0, 5.5),
                 (9.0, 5.5),
             ],
+            Case::SmallFurnished => &[(1.5, 1.5), (4.5, 3.3)],
             Case::AlignedOffice => &[
                 (4.5, 1.5),
                 (7.5, 1.5),

@@ -3,6 +3,7 @@
 
 pub mod common;
 mod edge;
+mod furnished_excess;
 mod luminaire;
 mod scenes;
 mod shadows;
