@@ -3,7 +3,7 @@
 //!
 //! `cargo bench --bench radiance -- [CASE...] [--n N] [--solver auto|cg|hierarchical|progressive]
 //! [--patch M] [--refine D] [--stop RULE] [--coarse] [--bounces N] [--ad N] [--seed K]
-//! [--fresh] [--paths N] [--mc-seed K]`
+//! [--fresh] [--paths N] [--mc-seed K] [--mc-seeds R]`
 //!
 //! `--ad N` replaces the quality's `-ad`. `--seed K` moves rtrace's random sequence by K
 //! warm-up rays (rtrace has no seed option; its reruns are not bit-identical either), for
@@ -25,7 +25,12 @@
 //! right to its stated standard error (`mc se %`, of the mean). `c-mc` and `r-mc` are
 //! candela's and Radiance's interreflected part against it, `cRMS` candela's per-point RMS
 //! against it with the MC noise taken out in quadrature (`mcRMS`, the per-point standard
-//! error's RMS, is that noise).
+//! error's RMS, is that noise). `--mc-seeds R` averages R runs from seeds K..K+R-1 and
+//! prints their means and the standard error their spread gives: where a source lies
+//! near a surface (the small rooms' ceiling is 0.5 m above theirs) the rare paths that
+//! find the bright spot make the paths' variance itself noisy, so the stated error of one
+//! run is only an estimate (six seeds on the empty room: 0.051 % from their spread, 0.043
+//! % stated).
 //!
 //! CASE is a name of `Case` (`FurnishedOffice`, ...); default every case. `--coarse` uses the
 //! tests' Radiance settings instead of `-ab 8 -ad 2048 -aa 0 -lw 1e-5`. Radiance's
@@ -40,7 +45,8 @@ mod common;
 use std::time::Instant;
 
 use candela::radiosity::Solver;
-use candela::radiosity::monte_carlo::{PathOptions, PointEstimate};
+use candela::radiosity::grid::GridValue;
+use candela::radiosity::monte_carlo::{PathOptions, PointEstimate, mean_reflected};
 use common::Case;
 use common::{
     COARSE, CandelaRun, DIRECT, FINE, Radiance, candela_grids, export, mean, monte_carlo_grids,
@@ -55,6 +61,7 @@ struct Args {
     seed: usize,
     ad: Option<String>,
     mc: PathOptions,
+    mc_seeds: u64,
 }
 
 fn parse() -> Args {
@@ -70,6 +77,7 @@ fn parse() -> Args {
             paths_per_point: 4096,
             ..Default::default()
         },
+        mc_seeds: 1,
     };
     let mut it = std::env::args().skip(1);
     while let Some(x) = it.next() {
@@ -86,6 +94,7 @@ fn parse() -> Args {
             "--ad" => a.ad = Some(val()),
             "--paths" => a.mc.paths_per_point = val().parse().unwrap(),
             "--mc-seed" => a.mc.seed = val().parse().unwrap(),
+            "--mc-seeds" => a.mc_seeds = val().parse::<u64>().unwrap().max(1),
             "--bounces" => a.run.bounces = Some(val().parse().unwrap()),
             "--solver" => {
                 a.run.solver = match val().as_str() {
@@ -135,7 +144,16 @@ fn main() {
         let (grids, patches) = candela_grids(&scene, &args.run);
         let cand_s = t.elapsed().as_secs_f64();
         let t = Instant::now();
-        let mc = monte_carlo_grids(&scene, &args.mc);
+        let runs: Vec<Vec<Vec<PointEstimate>>> = (0..args.mc_seeds)
+            .map(|k| {
+                let opts = PathOptions {
+                    seed: args.mc.seed + k,
+                    ..args.mc
+                };
+                monte_carlo_grids(&scene, &opts)
+            })
+            .collect();
+        let mc = average_runs(&runs);
         let mc_s = t.elapsed().as_secs_f64();
         let key = format!(
             "{case:?}_n{}_{}{}{}{}",
@@ -190,7 +208,66 @@ fn main() {
         for (name, sums) in &per_grid {
             row(name, patches, sums, [f64::NAN; 3]);
         }
+        if runs.len() > 1 {
+            seed_spread(&runs, &grids, args.mc.seed);
+        }
     }
+}
+
+/// The runs' estimates averaged point by point (their standard errors in quadrature).
+fn average_runs(runs: &[Vec<Vec<PointEstimate>>]) -> Vec<Vec<PointEstimate>> {
+    let k = runs.len() as f64;
+    (0..runs[0].len())
+        .map(|g| {
+            (0..runs[0][g].len())
+                .map(|i| {
+                    let mut e = runs[0][g][i];
+                    e.reflected_lux = runs.iter().map(|r| r[g][i].reflected_lux).sum::<f64>() / k;
+                    e.std_error_lx = runs
+                        .iter()
+                        .map(|r| r[g][i].std_error_lx.powi(2))
+                        .sum::<f64>()
+                        .sqrt()
+                        / k;
+                    e.paths = runs.iter().map(|r| r[g][i].paths).sum();
+                    e
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Each run's mean reflected illuminance over the points not inside solids, and the
+/// standard error of their average from their spread beside the one the runs state.
+fn seed_spread(runs: &[Vec<Vec<PointEstimate>>], grids: &[Vec<GridValue>], seed: u64) {
+    let means: Vec<(f64, f64)> = runs
+        .iter()
+        .map(|r| {
+            let pts: Vec<PointEstimate> = r
+                .iter()
+                .zip(grids)
+                .flat_map(|(est, values)| {
+                    est.iter()
+                        .zip(values)
+                        .filter(|(_, v)| !v.inside)
+                        .map(|(e, _)| *e)
+                })
+                .collect();
+            mean_reflected(&pts)
+        })
+        .collect();
+    let k = means.len() as f64;
+    let m = means.iter().map(|x| x.0).sum::<f64>() / k;
+    let spread = (means.iter().map(|x| (x.0 - m).powi(2)).sum::<f64>() / (k - 1.0) / k).sqrt();
+    let stated = means.iter().map(|x| x.1.powi(2)).sum::<f64>().sqrt() / k;
+    let list: Vec<String> = means.iter().map(|x| format!("{:.3}", x.0)).collect();
+    println!(
+        "    mc seeds {seed}..{}: {} lx; se of their mean {:.3} % from the spread, {:.3} % stated",
+        seed + runs.len() as u64 - 1,
+        list.join(", "),
+        100.0 * spread / m,
+        100.0 * stated / m
+    );
 }
 
 fn header() {
