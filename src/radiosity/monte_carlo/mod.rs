@@ -13,7 +13,12 @@
 //! another cosine-weighted bounce until Russian roulette ends it. No mesh enters the
 //! answer: refining the patches changes the polygons' tiling, not the surfaces.
 //!
-//! Every estimate is unbiased, so the error is the stated standard error alone. Each point
+//! Every estimate is unbiased, so the error is the stated standard error alone (checked on
+//! a closed uniform-ρ room, whose mean reflected irradiance is exactly ρΦ / (A (1 − ρ)): the
+//! 6 × 6 × 3 m room with its source 0.5 m under the ceiling came out +0.04 ± 0.08 % on 4
+//! million surface points). The stated error is itself an estimate: where a source lies
+//! near a surface, the rare paths that find its bright spot make the sample variance
+//! noisy (six seeds on that room spread 1.2 times as widely as each run stated). Each point
 //! has its own random stream, seeded from the run's seed and the point's index, and the
 //! points are estimated independently: the same seed gives the same numbers on any number
 //! of threads.
