@@ -137,10 +137,13 @@ fn floor_direct_light_in_furniture_shadows_matches_rtrace() {
         100.0 * worst
     );
     // Measured -0.49 % (-0.55 % on 256 points a patch: the reference's own noise is about
-    // 0.1 %). It reads the same with the BVH's slab test of before the issue-15 fix (the
-    // rotated chair's edges are a rounding away from x = 3, so no ray runs exactly in
-    // their plane): this guards the shadows, it does not reproduce that leak (`edge.rs`
-    // does).
+    // 0.1 %). That is the reference's: against candela's own point law the patch stage is
+    // -0.39 % on these 1024 lifted points, -0.27 % on them unlifted and -0.025 % on 32768
+    // unlifted points a patch (R2's share of a patch on each side of a shadow edge
+    // converges slowly; the 0.1 mm lift adds the rest). It reads the same with the BVH's
+    // slab test of before the issue-15 fix (the rotated chair's edges are a rounding away
+    // from x = 3, so no ray runs exactly in their plane): this guards the shadows, it
+    // does not reproduce that leak (`edge.rs` does).
     assert!(
         (shade_c - shade_r).abs() <= 0.01 * shade_r,
         "shadowed floor flux: candela {shade_c:.4} lm, rtrace {shade_r:.4} lm\n{}",
