@@ -18,7 +18,8 @@
 //! 6 × 6 × 3 m room with its source 0.5 m under the ceiling came out +0.04 ± 0.08 % on 4
 //! million surface points). The stated error is itself an estimate: where a source lies
 //! near a surface, the rare paths that find its bright spot make the sample variance
-//! noisy (six seeds on that room spread 1.2 times as widely as each run stated). Each point
+//! noisy (six seeds spread 1.2 times as widely as each run stated on that room, 1.5 times
+//! in an office whose downlights sit 5 cm under the ceiling). Each point
 //! has its own random stream, seeded from the run's seed and the point's index, and the
 //! points are estimated independently: the same seed gives the same numbers on any number
 //! of threads.
