@@ -42,6 +42,12 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
     }
     let mut tmp = builder.tempfile_in(dir).map_err(without_path)?;
     tmp.write_all(bytes).map_err(without_path)?;
+    // The clock's own time, not the file system's coarse one (a few ms behind it): an input
+    // stamped with the precise time just before (as `touch -d`, or a test, does) must not
+    // look newer than the output written from it, or make never settles.
+    tmp.as_file()
+        .set_modified(std::time::SystemTime::now())
+        .map_err(without_path)?;
     tmp.persist(path).map_err(|e| without_path(e.error))?;
     Ok(())
 }
