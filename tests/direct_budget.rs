@@ -270,6 +270,22 @@ fn penumbrae_match_a_brute_force_integral() {
     let mean = sum / picked.len() as f64;
     assert!(mean < 2e-2, "mean {mean:e}");
 }
+/// Direct illuminance at `p` on an upward plane by brute force: one shadow ray per cell
+/// of a `cells` grid over each opening, lx.
+fn brute_force_point_lux(g: &Geometry, lums: &[Luminaire], p: DVec3, cells: [usize; 3]) -> f64 {
+    let mut lux = 0.0;
+    for l in lums {
+        for (s, share) in l.sub_source_grid(cells) {
+            let v = s - p;
+            let cos = v.z / v.length();
+            if cos > 0.0 && !g.blocked(s, p, &[]) {
+                lux += share * l.intensity_toward_cd(-v) * cos / v.length_squared();
+            }
+        }
+    }
+    lux
+}
+
 /// Grid points: the budgeted point rule at 1e-3 against a brute-force integral (a 48 × 48
 /// grid over each opening, one shadow ray per cell) on 600 points at 0.3 m, among the
 /// blocks' shadows. Measured: mean 180.19 lx against 180.15 (+0.02 %), worst 9.6 % of
@@ -291,17 +307,7 @@ fn grid_points_match_a_brute_force_integral() {
                 1e-3,
             )
             .0;
-            let mut truth = 0.0;
-            for l in &lums {
-                for (s, share) in l.sub_source_grid([48, 48, 1]) {
-                    let v = s - p;
-                    let d2 = v.length_squared();
-                    let cos = v.z / d2.sqrt();
-                    if cos > 0.0 && !g.blocked(s, p, &[]) {
-                        truth += share * l.intensity_toward_cd(-v) * cos / d2;
-                    }
-                }
-            }
+            let truth = brute_force_point_lux(&g, &lums, p, [48, 48, 1]);
             let err = (got - truth).abs() / truth.max(10.0);
             assert!(err < 0.15, "{p}: {got} lx against {truth}");
             sum_got += got;
@@ -339,17 +345,7 @@ fn office_work_plane_direct_matches_a_brute_force_integral() {
         let got =
             candela::radiosity::direct_points::illuminance_at_within(&g, &lums, p, DVec3::Z, 1e-3)
                 .0;
-        let mut truth = 0.0;
-        for l in &lums {
-            for (s, share) in l.sub_source_grid([24, 24, 3]) {
-                let v = s - p;
-                let d2 = v.length_squared();
-                let cos = v.z / d2.sqrt();
-                if cos > 0.0 && !g.blocked(s, p, &[]) {
-                    truth += share * l.intensity_toward_cd(-v) * cos / d2;
-                }
-            }
-        }
+        let truth = brute_force_point_lux(&g, &lums, p, [24, 24, 3]);
         let e = (got - truth) / truth;
         (n, sum_sq, worst) = (n + 1.0, sum_sq + e * e, worst.max(e.abs()));
         (sum_got, sum_truth) = (sum_got + got, sum_truth + truth);
