@@ -99,18 +99,8 @@ pub fn illuminance_at(
     for lum in luminaires {
         let d = (lum.position - p).length();
         for (s, share) in lum.sub_sources(d) {
-            let to_src = s - p;
-            let d2 = to_src.length_squared();
-            if d2 <= 0.0 {
-                continue;
-            }
-            let dist = d2.sqrt();
-            let cos = n.dot(to_src) / dist;
-            if cos <= 0.0 {
-                continue;
-            }
-            let i_cd = lum.intensity_toward_cd(-to_src) * share;
-            if i_cd <= 0.0 {
+            let e_s = lum.illuminance_from_lx(s, share, p, n);
+            if e_s <= 0.0 {
                 continue;
             }
             if geom.can_occlude() {
@@ -119,7 +109,7 @@ pub fn illuminance_at(
                     continue;
                 }
             }
-            e += i_cd * cos / d2;
+            e += e_s;
         }
     }
     (e, rays)

@@ -128,18 +128,9 @@ pub(super) fn illuminance_within(
 
 /// Unshadowed illuminance, lx, at `p` from one luminaire's sub-source grid `counts`.
 fn from_grid(src: &Source, counts: [usize; 3], p: DVec3, n: DVec3) -> f64 {
-    let mut e = 0.0;
-    for (s, share) in src.lum.sub_source_grid(counts) {
-        let to_src = s - p;
-        let d2 = to_src.length_squared();
-        if d2 <= 0.0 {
-            continue;
-        }
-        let cos = n.dot(to_src) / d2.sqrt();
-        if cos <= 0.0 {
-            continue;
-        }
-        e += src.lum.intensity_toward_cd(-to_src) * share * cos / d2;
-    }
-    e
+    src.lum
+        .sub_source_grid(counts)
+        .into_iter()
+        .map(|(s, share)| src.lum.illuminance_from_lx(s, share, p, n))
+        .sum()
 }

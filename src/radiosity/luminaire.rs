@@ -102,6 +102,27 @@ impl Luminaire {
         self.model.intensity_cd(c, g) * self.flux_scale
     }
 
+    /// Illuminance, lx, at `p` (unit normal `n`) from `share` of this luminaire's
+    /// intensity emitted at `s` (a sub-source or the photometric centre): the point-source
+    /// law `I cos / d²`, 0 where `p` faces away or the luminaire sends nothing. No
+    /// visibility: callers cast their own shadow rays.
+    pub fn illuminance_from_lx(&self, s: DVec3, share: f64, p: DVec3, n: DVec3) -> f64 {
+        let to_src = s - p;
+        let d2 = to_src.length_squared();
+        if d2 <= 0.0 {
+            return 0.0;
+        }
+        let cos = n.dot(to_src) / d2.sqrt();
+        if cos <= 0.0 {
+            return 0.0;
+        }
+        let i_cd = self.intensity_toward_cd(-to_src) * share;
+        if i_cd <= 0.0 {
+            return 0.0;
+        }
+        i_cd * cos / d2
+    }
+
     /// Total flux in lm: Gauss quadrature of I dΩ over the sphere (gamma in 5° zones of
     /// 4 points, C in 5° sectors of 2 points), dimming applied.
     pub fn flux_lm(&self) -> f64 {

@@ -122,18 +122,25 @@ impl Sums {
         rays: &mut u64,
     ) {
         let lum = src.lum;
+        let own;
+        let skip: &[u32] = match receiver {
+            Receiver::Patch(i) => {
+                own = [i as u32];
+                &own
+            }
+            Receiver::Point { skip, .. } => skip,
+        };
         for k in self.done..n {
             let j = k as u64 + 1;
-            let (p, normal, skip_one, skip): (DVec3, DVec3, [u32; 1], &[u32]) = match receiver {
+            let (p, normal) = match receiver {
                 Receiver::Patch(i) => {
                     let uv = (radical_inverse(j, 2), radical_inverse(j, 3));
-                    let (p, jac) = point_on(&geom.polys[i], uv);
-                    if jac <= 0.0 {
+                    let Some(p) = point_on(&geom.polys[i], uv) else {
                         continue;
-                    }
-                    (p, geom.normals[i], [i as u32], &[])
+                    };
+                    (p, geom.normals[i])
                 }
-                Receiver::Point { at, normal, skip } => (at, normal, [u32::MAX], skip),
+                Receiver::Point { at, normal, .. } => (at, normal),
             };
             let s = point_in_opening(
                 src,
@@ -143,24 +150,13 @@ impl Sums {
                     radical_inverse(j, 11),
                 ],
             );
-            let to_src = s - p;
-            let d2 = to_src.length_squared();
-            if d2 <= 0.0 {
-                continue;
-            }
-            let cos = normal.dot(to_src) / d2.sqrt();
-            let w = lum.intensity_toward_cd(-to_src) * cos.max(0.0) / d2;
+            let w = lum.illuminance_from_lx(s, 1.0, p, normal);
             if w <= 0.0 {
                 continue;
             }
             self.open += w;
             *rays += 1;
-            let blocked = if skip.is_empty() {
-                geom.blocked(s, p, &skip_one)
-            } else {
-                geom.blocked(s, p, skip)
-            };
-            if !blocked {
+            if !geom.blocked(s, p, skip) {
                 self.seen += w;
             }
         }
@@ -179,25 +175,25 @@ fn radical_inverse(mut j: u64, b: u64) -> f64 {
     x
 }
 
-/// The point of polygon `poly` at `(u, v)` in [0, 1)², spread evenly by area, and the
-/// local area density (a quad's bilinear Jacobian relative to its mean; 1 for a triangle
-/// fan, whose triangles are chosen by area).
-fn point_on(poly: &[DVec3], (u, v): (f64, f64)) -> (DVec3, f64) {
+/// The point of polygon `poly` at `(u, v)` in [0, 1)²: a quad's bilinear map (even by
+/// area on the rectangles and parallelograms the mesher makes), or a triangle of the fan
+/// chosen by area and the point spread evenly in it; `None` for a degenerate polygon.
+fn point_on(poly: &[DVec3], (u, v): (f64, f64)) -> Option<DVec3> {
     if poly.len() == 4 {
         let [p0, p1, p2, p3] = [poly[0], poly[1], poly[2], poly[3]];
         let p = p0 * ((1.0 - u) * (1.0 - v))
             + p1 * (u * (1.0 - v))
             + p2 * (u * v)
             + p3 * ((1.0 - u) * v);
-        return (p, 1.0);
+        return Some(p);
     }
     if poly.len() < 3 {
-        return (DVec3::ZERO, 0.0);
+        return None;
     }
     let area = |k: usize| 0.5 * (poly[k] - poly[0]).cross(poly[k + 1] - poly[0]).length();
     let total: f64 = (1..poly.len() - 1).map(area).sum();
     if total <= 0.0 {
-        return (poly[0], 0.0);
+        return None;
     }
     let mut at = u * total;
     let mut k = 1;
@@ -208,7 +204,7 @@ fn point_on(poly: &[DVec3], (u, v): (f64, f64)) -> (DVec3, f64) {
     let u = (at / area(k).max(1e-300)).clamp(0.0, 1.0);
     let r = u.sqrt();
     let p = poly[0] * (1.0 - r) + poly[k] * (r * (1.0 - v)) + poly[k + 1] * (r * v);
-    (p, 1.0)
+    Some(p)
 }
 
 /// The point of `src`'s opening at `(s, t, h)` in [0, 1)³: a rectangle or box directly, an

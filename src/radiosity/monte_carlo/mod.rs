@@ -207,20 +207,10 @@ impl<'a> PathTracer<'a> {
         let mut e = 0.0;
         for lum in self.luminaires {
             for (s, share) in lum.sub_sources((lum.position - x).length()) {
-                let to_src = s - x;
-                let d2 = to_src.length_squared();
-                if d2 <= 0.0 {
-                    continue;
+                let e_s = lum.illuminance_from_lx(s, share, x, n);
+                if e_s > 0.0 && !self.geom.blocked(s, x, skip) {
+                    e += e_s;
                 }
-                let cos = n.dot(to_src) / d2.sqrt();
-                if cos <= 0.0 {
-                    continue;
-                }
-                let i_cd = lum.intensity_toward_cd(-to_src) * share;
-                if i_cd <= 0.0 || self.geom.blocked(s, x, skip) {
-                    continue;
-                }
-                e += i_cd * cos / d2;
             }
         }
         e
