@@ -16,7 +16,11 @@ use glam::{DMat3, DVec3};
 use crate::radiosity::{add_block, add_rect, box_room};
 
 /// A rotationally symmetric table of `f(gamma)` at `step_deg`, with a luminous shape.
-fn table(f: impl Fn(f64) -> f64, step_deg: f64, shape: LuminousShape) -> Arc<dyn IntensityModel> {
+pub(crate) fn table(
+    f: impl Fn(f64) -> f64,
+    step_deg: f64,
+    shape: LuminousShape,
+) -> Arc<dyn IntensityModel> {
     let n = (180.0 / step_deg).round() as usize;
     let g: Vec<f64> = (0..=n).map(|k| k as f64 * step_deg).collect();
     let i: Vec<f64> = g.iter().map(|&x| f(x)).collect();
@@ -187,7 +191,7 @@ fn closed_room_with_a_block_balances_within_the_shadow_sampling() {
 
 /// A uniformly bright square opening (side `a`, centred at `centre`, facing down) as a
 /// Lambertian luminaire of `i0` cd on its axis.
-fn lambert_square(a: f64, i0: f64, centre: DVec3) -> Luminaire {
+pub(crate) fn lambert_square(a: f64, i0: f64, centre: DVec3) -> Luminaire {
     let model = table(
         |g: f64| i0 * g.to_radians().cos().max(0.0),
         0.5,
@@ -201,7 +205,7 @@ fn lambert_square(a: f64, i0: f64, centre: DVec3) -> Luminaire {
 
 /// Exact illuminance at `p` (normal +z) under the square: `E = L π F`, with `L = I0 / a²`
 /// and F the point-to-polygon form factor (Lambert's contour formula).
-fn exact_lux(a: f64, i0: f64, centre: DVec3, p: DVec3) -> f64 {
+pub(crate) fn exact_lux(a: f64, i0: f64, centre: DVec3, p: DVec3) -> f64 {
     let h = 0.5 * a;
     let sq = [
         centre + DVec3::new(-h, -h, 0.0),

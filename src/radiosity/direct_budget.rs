@@ -48,6 +48,7 @@ use super::direct::{
 use super::form_factor::diameter;
 use super::geometry::Geometry;
 use super::luminaire::{FIVE_TIMES, Luminaire};
+use super::near_field;
 use super::penumbra::{self, Receiver};
 
 /// Of a patch's budget, the part that pairs bounded below it may take unsampled.
@@ -71,6 +72,18 @@ pub(super) struct Source<'a> {
     pub radius_m: f64,
     /// The opening's largest side, m.
     pub size_m: f64,
+}
+
+impl Source<'_> {
+    /// Distance from `p` to the opening's bounding box, m (0 inside it): what the
+    /// five-times rule measures from. From the photometric centre instead, a ceiling 5 cm
+    /// over the rim of a 0.53 m disc was 31 cm away and got a grid of 15 cm cells.
+    pub fn distance_to_opening_m(&self, p: DVec3) -> f64 {
+        let lum = self.lum;
+        let local = lum.rotation.transpose() * (p - lum.position);
+        let half = DVec3::new(lum.opening_m.0, lum.opening_m.1, lum.opening_height_m) * 0.5;
+        (local.abs() - half).max(DVec3::ZERO).length()
+    }
 }
 
 /// The luminaires with their bounds (in parallel, in order).
@@ -103,7 +116,7 @@ struct Pair {
     /// Its two parts, relative: the point-source law's and the single piece's.
     law: f64,
     piece: f64,
-    /// Distance from the photometric centre to the patch's nearest part (about), m.
+    /// Distance from the opening's box to the patch's nearest part (about), m.
     near_m: f64,
     /// An occluder can lie between the opening and the patch.
     shadows: bool,
@@ -177,8 +190,9 @@ fn pairs_of(geom: &Geometry, i: usize, sources: &[Source]) -> Vec<Pair> {
         } else {
             0.0
         };
-        let near = (d - rp).max(1e-9);
-        let w = geom.diameters_m[i] / near;
+        let near = (src.distance_to_opening_m(c) - rp).max(1e-9);
+        // The pieces' width as seen from the source (its sub-sources split them further).
+        let w = geom.diameters_m[i] / (d - rp).max(1e-9);
         let shadows = geom
             .bvh
             .as_ref()
@@ -219,7 +233,12 @@ impl Contribution {
     /// What the budget is relative to: a grazing pair whose centre direction is dark
     /// counts with a twentieth of its bound.
     pub fn weight(&self) -> f64 {
-        self.est.max(0.05 * self.bound)
+        // A point inside the sphere around the opening has no finite bound.
+        if self.bound.is_finite() {
+            self.est.max(0.05 * self.bound)
+        } else {
+            self.est
+        }
     }
 }
 
@@ -246,7 +265,7 @@ pub(super) fn allocate(items: &[Contribution], tol: f64) -> (Vec<Share>, f64) {
     let mut skipped = 0.0;
     let mut first = 0;
     for &k in &order {
-        if skipped + items[k].bound > SKIP_SHARE * tol * total {
+        if !(skipped + items[k].bound <= SKIP_SHARE * tol * total) {
             break;
         }
         skipped += items[k].bound;
@@ -353,13 +372,16 @@ fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out
         r
     };
     // The relative budget split between the point-source law and the pieces as their
-    // cheap errors are: a pair whose cheap error fits gets one sub-source and one piece.
+    // cheap errors are (a pair whose cheap error fits gets one sub-source and one piece),
+    // but never below a quarter each: a ceiling over the opening, whose law error is
+    // thousands of times its pieces', otherwise split each piece 4^8 times.
     let sum = p.law + p.piece;
-    let (r_law, r_piece) = if sum > 0.0 {
-        (r_model * p.law / sum, r_model * p.piece / sum)
+    let to_law = if sum > 0.0 {
+        (p.law / sum).clamp(0.25, 0.75)
     } else {
-        (r_model, r_model)
+        0.5
     };
+    let (r_law, r_piece) = (r_model * to_law, r_model * (1.0 - to_law));
     let cell = p.near_m * (r_law / LAW).sqrt();
     let max_w = (PIECE_W * (r_piece / PIECE).sqrt()).clamp(1e-3, MAX_PIECE_W);
     let poly = &geom.polys[i];
@@ -371,7 +393,15 @@ fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out
             .collect()
     };
     let counts = src.lum.grid_counts(FIVE_TIMES * cell);
-    let open = grid_flux(geom, i, src, counts, max_w, &pieces, out);
+    // Nearer than the capped grid can serve (a ceiling over the luminaire), the opening is
+    // taken whole ([`near_field`]).
+    let subs = if near_field::grid_is_capped(src, counts, cell) {
+        let rp = 0.5 * geom.diameters_m[i];
+        near_field::sub_sources(src, counts, geom.centroids[i], rp, r_law)
+    } else {
+        src.lum.sub_source_grid(counts)
+    };
+    let open = grid_flux(geom, i, src, &subs, max_w, &pieces, out);
     if !p.shadows || open <= 0.0 {
         out.flux_lm += open;
         return;
@@ -385,28 +415,46 @@ fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out
 /// penumbra's visibility refinement has the rest.
 pub const PENUMBRA_SHARE_REST: f64 = 0.5;
 
-/// The pair's unshadowed flux on the sub-source grid `counts`, lm (samples counted in
-/// `out`).
+/// The pair's unshadowed flux from the sub-sources `subs` (position, share), lm (samples
+/// counted in `out`).
 fn grid_flux(
     geom: &Geometry,
     i: usize,
     src: &Source,
-    counts: [usize; 3],
+    subs: &[(DVec3, f64)],
     max_w: f64,
     pieces: &[Vec<DVec3>],
     out: &mut Gathered,
 ) -> f64 {
-    let n = geom.normals[i];
-    let poly = &geom.polys[i];
     let mut g = Gathered::default();
-    for (s, share) in src.lum.sub_source_grid(counts) {
-        if n.dot(s - poly[0]) <= 0.0 {
-            continue;
-        }
-        let ctl = Ctl { level: 0, max_w };
-        for piece in pieces {
-            piece_flux(geom, i, src, s, share, piece, ctl, &mut g);
-        }
+    let flux = subs
+        .iter()
+        .map(|&(s, share)| sub_source_flux(geom, i, src, s, share, max_w, pieces, &mut g))
+        .sum();
+    out.samples += g.samples;
+    flux
+}
+
+/// Unshadowed flux onto patch `i` from `share` of the luminaire's intensity emitted at
+/// `s`, lm (samples counted in `out`).
+#[allow(clippy::too_many_arguments)]
+fn sub_source_flux(
+    geom: &Geometry,
+    i: usize,
+    src: &Source,
+    s: DVec3,
+    share: f64,
+    max_w: f64,
+    pieces: &[Vec<DVec3>],
+    out: &mut Gathered,
+) -> f64 {
+    if geom.normals[i].dot(s - geom.polys[i][0]) <= 0.0 {
+        return 0.0;
+    }
+    let mut g = Gathered::default();
+    let ctl = Ctl { level: 0, max_w };
+    for piece in pieces {
+        piece_flux(geom, i, src, s, share, piece, ctl, &mut g);
     }
     out.samples += g.samples;
     g.flux_lm

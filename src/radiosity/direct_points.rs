@@ -10,6 +10,7 @@ use glam::DVec3;
 use super::direct_budget::{Contribution, LAW, PENUMBRA_SHARE_REST, Share, Source, allocate};
 use super::geometry::Geometry;
 use super::luminaire::FIVE_TIMES;
+use super::near_field;
 use super::penumbra::{self, Receiver};
 
 /// Direct illuminance, lx, at `p` (unit normal `n`) from `luminaires` to relative error
@@ -77,7 +78,9 @@ pub(super) fn illuminance_within(
             .bvh
             .as_ref()
             .is_some_and(|b| b.near_segment(src.lum.position, p, src.radius_m, skip));
-        let ratio = src.size_m / d.max(1e-9);
+        // The five-times rule measures from the opening, not its centre.
+        let d = src.distance_to_opening_m(p).max(1e-9);
+        let ratio = src.size_m / d;
         let law = LAW * ratio * ratio;
         items.push(Contribution {
             est,
@@ -107,7 +110,15 @@ pub(super) fn illuminance_within(
         let r_law = if shadows { PENUMBRA_SHARE_REST * r } else { r };
         let cell = d * (r_law / LAW).sqrt();
         let counts = src.lum.grid_counts(FIVE_TIMES * cell);
-        let open = from_grid(src, counts, p, n);
+        let subs = if near_field::grid_is_capped(src, counts, cell) {
+            near_field::sub_sources(src, counts, p, 0.0, r_law)
+        } else {
+            src.lum.sub_source_grid(counts)
+        };
+        let open: f64 = subs
+            .into_iter()
+            .map(|(s, share)| src.lum.illuminance_from_lx(s, share, p, n))
+            .sum();
         if !shadows || open <= 0.0 {
             e += open;
             continue;
@@ -124,13 +135,4 @@ pub(super) fn illuminance_within(
         e += got;
     }
     (e, rays)
-}
-
-/// Unshadowed illuminance, lx, at `p` from one luminaire's sub-source grid `counts`.
-fn from_grid(src: &Source, counts: [usize; 3], p: DVec3, n: DVec3) -> f64 {
-    src.lum
-        .sub_source_grid(counts)
-        .into_iter()
-        .map(|(s, share)| src.lum.illuminance_from_lx(s, share, p, n))
-        .sum()
 }

@@ -20,6 +20,7 @@ pub mod grid;
 pub mod hierarchy;
 pub mod luminaire;
 pub mod monte_carlo;
+mod near_field;
 mod penumbra;
 pub mod result;
 pub mod solve;
