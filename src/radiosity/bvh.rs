@@ -8,6 +8,7 @@
 
 use glam::DVec3;
 
+use super::shaft::Shaft;
 use crate::mesh::Mesh;
 
 /// Leaves hold at most this many triangles.
@@ -50,6 +51,13 @@ impl Aabb {
     /// the box, so a shadow ray in the plane of a patch edge slipped between the two
     /// patches: issue 15.)
     fn hit(&self, o: DVec3, inv: DVec3, t_max: f64) -> Option<f64> {
+        let t = self.entry(o, inv, t_max);
+        t.is_finite().then_some(t)
+    }
+
+    /// [`Aabb::hit`]'s entry parameter, or infinity for a miss.
+    #[inline(always)]
+    fn entry(&self, o: DVec3, inv: DVec3, t_max: f64) -> f64 {
         let t1 = (self.min - o) * inv;
         let t2 = (self.max - o) * inv;
         let slab = |a: f64, b: f64| {
@@ -66,9 +74,9 @@ impl Aabb {
         let t_out = hi.x.min(hi.y).min(hi.z).min(t_max);
         // A small relative slack keeps rays that graze a flat box (a floor slab) inside it.
         if t_in <= t_out * (1.0 + 1e-12) + 1e-300 {
-            Some(t_in)
+            t_in
         } else {
-            None
+            f64::INFINITY
         }
     }
 }
@@ -87,15 +95,34 @@ struct Tri {
     v0: DVec3,
     e1: DVec3,
     e2: DVec3,
+    /// `|e1|² |e2|²`, for the parallel-ray test.
+    e12: f64,
 }
 
 impl Tri {
+    fn new(a: DVec3, b: DVec3, c: DVec3) -> Self {
+        let (e1, e2) = (b - a, c - a);
+        Tri {
+            v0: a,
+            e1,
+            e2,
+            e12: e1.length_squared() * e2.length_squared(),
+        }
+    }
+
     /// Two-sided Möller–Trumbore: the ray parameter of the hit, if any, in (t_min, t_max).
+    #[inline]
     fn hit(&self, o: DVec3, d: DVec3, t_min: f64, t_max: f64) -> Option<f64> {
+        self.hit_with(o, d, d.length_squared(), t_min, t_max)
+    }
+
+    /// [`Tri::hit`] with `|d|²` given.
+    #[inline(always)]
+    fn hit_with(&self, o: DVec3, d: DVec3, d2: f64, t_min: f64, t_max: f64) -> Option<f64> {
         let p = d.cross(self.e2);
         let det = self.e1.dot(p);
         // Two-sided: only a ray parallel to the plane is rejected.
-        let scale = self.e1.length_squared() * self.e2.length_squared() * d.length_squared();
+        let scale = self.e12 * d2;
         if det * det <= 1e-30 * scale || det == 0.0 {
             return None;
         }
@@ -112,6 +139,25 @@ impl Tri {
         }
         let t = self.e2.dot(q) * inv;
         (t > t_min && t < t_max).then_some(t)
+    }
+}
+
+/// At most this many triangles in a [`Blockers`] list: past a few dozen, descending the
+/// tree per ray is cheaper than testing them all.
+pub const MAX_BLOCKERS: usize = 32;
+
+/// The few triangles that may block the rays of one receiver-opening pair (indices into
+/// the BVH's triangles), from [`Bvh::blockers`].
+#[derive(Debug, Clone)]
+pub struct Blockers {
+    tris: [u32; MAX_BLOCKERS],
+    len: usize,
+}
+
+impl Blockers {
+    /// No triangle can block any ray of the pair.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
     }
 }
 
@@ -173,11 +219,7 @@ impl Bvh {
             .iter()
             .map(|&i| {
                 let [a, b, c] = input[i as usize].0;
-                Tri {
-                    v0: a,
-                    e1: b - a,
-                    e2: c - a,
-                }
+                Tri::new(a, b, c)
             })
             .collect();
         let patch_of = order.iter().map(|&i| input[i as usize].1).collect();
@@ -203,19 +245,67 @@ impl Bvh {
     /// relative 1e-9 of either end do not count, so a point on a surface does not shadow
     /// itself.
     pub fn occluded(&self, a: DVec3, b: DVec3, skip: &[u32]) -> bool {
-        self.occluded_except(a, b, &|p| skip.contains(&p))
+        self.occluded_unless(a, b, |p| skip.contains(&p))
     }
 
     /// [`Bvh::occluded`], ignoring every patch for which `skip` says yes (the hierarchy
     /// skips whole planar groups: a segment leaving a plane cannot cross it again).
     pub fn occluded_except(&self, a: DVec3, b: DVec3, skip: &impl Fn(u32) -> bool) -> bool {
+        self.occluded_unless(a, b, skip)
+    }
+
+    /// The any-hit traversal of a shadow ray: both children's boxes tested at their
+    /// parent, the nearer entered first and the farther kept for later, stopping at the
+    /// first blocker. The answer does not depend on the order (any blocker will do).
+    fn occluded_unless(&self, a: DVec3, b: DVec3, skip: impl Fn(u32) -> bool) -> bool {
+        let Some(root) = self.nodes.first() else {
+            return false;
+        };
         let d = b - a;
+        let d2 = d.length_squared();
         let inv = d.recip();
         let (t_min, t_max) = (1e-9, 1.0 - 1e-9);
-        self.any_hit(
-            |bx| bx.hit(a, inv, t_max).is_some(),
-            |k| !skip(self.patch_of[k]) && self.tris[k].hit(a, d, t_min, t_max).is_some(),
-        )
+        if self.tris.is_empty() || root.bounds.entry(a, inv, t_max).is_infinite() {
+            return false;
+        }
+        let mut stack = [0u32; 64];
+        let mut top = 0;
+        let mut at = 0usize;
+        loop {
+            let node = &self.nodes[at];
+            if node.count > 0 {
+                let s = node.start as usize;
+                for k in s..s + node.count as usize {
+                    if self.tris[k].hit_with(a, d, d2, t_min, t_max).is_some()
+                        && !skip(self.patch_of[k])
+                    {
+                        return true;
+                    }
+                }
+            } else {
+                let l = node.start as usize;
+                let tl = self.nodes[l].bounds.entry(a, inv, t_max);
+                let tr = self.nodes[l + 1].bounds.entry(a, inv, t_max);
+                let (near, far, t_near, t_far) = if tl <= tr {
+                    (l, l + 1, tl, tr)
+                } else {
+                    (l + 1, l, tr, tl)
+                };
+                if t_near.is_finite() {
+                    if t_far.is_finite() {
+                        stack[top] = far as u32;
+                        top += 1;
+                    }
+                    at = near;
+                    continue;
+                }
+            }
+            if top == 0 {
+                return false;
+            }
+            top -= 1;
+            at = stack[top] as usize;
+        }
     }
 
     /// Whether any triangle (other than those of `skip`) comes within `r` of the segment
@@ -251,6 +341,77 @@ impl Bvh {
                 grown(&tb).hit(a, inv, 1.0).is_some() && !skip(self.patch_of[k])
             },
         )
+    }
+
+    /// Whether any triangle (other than those of `skip`) may meet `shaft`: false when no
+    /// shadow ray between the shaft's receiver and opening can be blocked (see
+    /// [`super::shaft`]; conservative, so it may say yes where no ray is blocked).
+    pub fn meets_shaft(&self, shaft: &Shaft, skip: &[u32]) -> bool {
+        self.any_hit(
+            |bx| shaft.may_meet_box(bx.min, bx.max),
+            |k| {
+                let t = &self.tris[k];
+                !skip.contains(&self.patch_of[k])
+                    && shaft.may_meet_triangle([t.v0, t.v0 + t.e1, t.v0 + t.e2])
+            },
+        )
+    }
+
+    /// The triangles (other than those of `skip`) that may meet `shaft`, when there are at
+    /// most [`MAX_BLOCKERS`]: every ray of the shaft's pair that any triangle blocks is
+    /// blocked by one of these, so the pair's rays need test only them
+    /// ([`Bvh::occluded_by`]) instead of descending the tree each time. `None` when more.
+    pub fn blockers(&self, shaft: &Shaft, skip: &[u32]) -> Option<Blockers> {
+        let mut out = Blockers {
+            tris: [0; MAX_BLOCKERS],
+            len: 0,
+        };
+        if self.tris.is_empty() {
+            return Some(out);
+        }
+        let mut stack = [0u32; 64];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let node = &self.nodes[stack[top] as usize];
+            if !shaft.may_meet_box(node.bounds.min, node.bounds.max) {
+                continue;
+            }
+            if node.count == 0 {
+                stack[top] = node.start;
+                stack[top + 1] = node.start + 1;
+                top += 2;
+                continue;
+            }
+            let s = node.start as usize;
+            for k in s..s + node.count as usize {
+                let t = &self.tris[k];
+                if skip.contains(&self.patch_of[k])
+                    || !shaft.may_meet_triangle([t.v0, t.v0 + t.e1, t.v0 + t.e2])
+                {
+                    continue;
+                }
+                if out.len == MAX_BLOCKERS {
+                    return None;
+                }
+                out.tris[out.len] = k as u32;
+                out.len += 1;
+            }
+        }
+        Some(out)
+    }
+
+    /// [`Bvh::occluded`] for a segment of the pair whose [`Bvh::blockers`] these are:
+    /// the same test, on those triangles only.
+    pub fn occluded_by(&self, blockers: &Blockers, a: DVec3, b: DVec3) -> bool {
+        let d = b - a;
+        let d2 = d.length_squared();
+        let (t_min, t_max) = (1e-9, 1.0 - 1e-9);
+        blockers.tris[..blockers.len].iter().any(|&k| {
+            self.tris[k as usize]
+                .hit_with(a, d, d2, t_min, t_max)
+                .is_some()
+        })
     }
 
     /// Any-hit traversal: descend into nodes whose box `enter` accepts, and stop at the
@@ -465,11 +626,7 @@ mod tests {
             let brute: Vec<(f64, u32)> = tris
                 .iter()
                 .filter_map(|(t, id)| {
-                    let tri = Tri {
-                        v0: t[0],
-                        e1: t[1] - t[0],
-                        e2: t[2] - t[0],
-                    };
+                    let tri = Tri::new(t[0], t[1], t[2]);
                     tri.hit(a, d, 1e-9, 1.0 - 1e-9).map(|t| (t, *id))
                 })
                 .collect();

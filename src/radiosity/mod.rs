@@ -22,6 +22,7 @@ pub mod luminaire;
 pub mod monte_carlo;
 mod penumbra;
 pub mod result;
+pub mod shaft;
 pub mod solve;
 pub mod stop;
 pub mod transport;

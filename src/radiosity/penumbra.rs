@@ -11,6 +11,11 @@
 //! nested sets of [`LEVELS`] rays that stop once two successive estimates agree within the
 //! pair's penumbra budget. A nested set reuses the rays of the one before it.
 //!
+//! Every ray of a pair lies in the shaft between the receiver and the opening
+//! ([`super::shaft`]): a pair whose shaft meets no occluder triangle is unshadowed and
+//! never comes here ([`may_shadow`]), and one whose shaft meets only a few tests its rays
+//! on those few, not on the whole BVH (the same answers, without descending the tree).
+//!
 //! Two designs before this one cost more or erred more: refining the whole pair where its
 //! rays disagreed (every sub-source with its pieces and edge cuts, about a thousand rays
 //! per penumbral pair on the office of issue 9), and a grid of opening cells times edge
@@ -18,11 +23,80 @@
 //! points on the patch times an opening grid missed slivers of light along a table's edge
 //! (10-22 % of a floor patch's light in the small room of tests/direct_budget).
 
+use std::sync::LazyLock;
+
 use glam::DVec3;
 
+use super::bvh::Blockers;
 use super::direct_budget::Source;
 use super::geometry::Geometry;
 use super::luminaire::OpeningKind;
+use super::shaft::{Shaft, opening_corners};
+
+/// Whether an occluder may block some shadow ray between `receiver` and `src`'s opening:
+/// false when the shaft between them (the hull of the receiver and the opening's box, in
+/// front of the receiver) meets no occluder triangle, so that every ray [`visible`] or a
+/// single centre-to-centre ray could cast gets through ([`super::shaft`]).
+pub(super) fn may_shadow(geom: &Geometry, src: &Source, receiver: Receiver) -> bool {
+    let Some(bvh) = &geom.bvh else {
+        return false;
+    };
+    bvh.meets_shaft(&shaft(geom, src, receiver), skip_of(&receiver, &mut [0]))
+}
+
+/// The shaft between `receiver` and `src`'s opening.
+fn shaft(geom: &Geometry, src: &Source, receiver: Receiver) -> Shaft {
+    let opening = opening_corners(src.lum);
+    match receiver {
+        Receiver::Patch(i) => Shaft::new(&geom.polys[i], geom.normals[i], &opening),
+        Receiver::Point { at, normal, .. } => Shaft::new(&[at], normal, &opening),
+    }
+}
+
+/// The patches a receiver's rays ignore: a patch's own (written into `own`), or the
+/// point's.
+fn skip_of<'a>(receiver: &Receiver<'a>, own: &'a mut [u32; 1]) -> &'a [u32] {
+    match *receiver {
+        Receiver::Patch(i) => {
+            own[0] = i as u32;
+            own
+        }
+        Receiver::Point { skip, .. } => skip,
+    }
+}
+
+/// What can block one pair's shadow rays: the few occluder triangles in its shaft, tested
+/// directly, or (when there are many) the whole BVH. Either gives each ray the same
+/// answer: a triangle outside the shaft blocks no ray of the pair.
+struct Occluders<'a> {
+    geom: &'a Geometry,
+    few: Option<Blockers>,
+    skip: &'a [u32],
+}
+
+impl<'a> Occluders<'a> {
+    fn new(
+        geom: &'a Geometry,
+        src: &Source,
+        receiver: Receiver<'a>,
+        own: &'a mut [u32; 1],
+    ) -> Self {
+        let skip = skip_of(&receiver, own);
+        let few = geom
+            .bvh
+            .as_ref()
+            .and_then(|bvh| bvh.blockers(&shaft(geom, src, receiver), skip));
+        Occluders { geom, few, skip }
+    }
+
+    /// Whether the segment from `a` to `b` is blocked ([`Geometry::blocked`]).
+    fn blocked(&self, a: DVec3, b: DVec3) -> bool {
+        match (&self.few, &self.geom.bvh) {
+            (Some(few), Some(bvh)) => !few.is_empty() && bvh.occluded_by(few, a, b),
+            _ => self.geom.blocked(a, b, self.skip),
+        }
+    }
+}
 
 /// Rays of the nested estimates of a penumbra, coarse to fine, for a patch; a point
 /// receiver takes a quarter of each.
@@ -64,7 +138,9 @@ pub fn visible(
     eps: f64,
     rays: &mut u64,
 ) -> Visible {
-    let (lit, dark) = probe(geom, src, receiver, rays);
+    let mut own = [0];
+    let occ = Occluders::new(geom, src, receiver, &mut own);
+    let (lit, dark) = probe(geom, src, receiver, &occ, rays);
     if !(lit && dark) {
         let fraction = if dark { 0.0 } else { 1.0 };
         return Visible {
@@ -82,7 +158,7 @@ pub fn visible(
         error: 0.0,
     };
     for (k, &n) in LEVELS.iter().enumerate() {
-        sums.extend_to(geom, src, receiver, n / per, rays);
+        sums.extend_to(geom, src, receiver, &occ, n / per, rays);
         let v = sums.fraction();
         if k > 0 {
             got.error = (v - got.fraction).abs();
@@ -118,51 +194,46 @@ impl Sums {
         geom: &Geometry,
         src: &Source,
         receiver: Receiver,
+        occ: &Occluders,
         n: usize,
         rays: &mut u64,
     ) {
         let lum = src.lum;
-        let own;
-        let skip: &[u32] = match receiver {
-            Receiver::Patch(i) => {
-                own = [i as u32];
-                &own
-            }
-            Receiver::Point { skip, .. } => skip,
-        };
+        let halton = &*HALTON;
         for k in self.done..n {
-            let j = k as u64 + 1;
+            let h = halton[k];
             let (p, normal) = match receiver {
                 Receiver::Patch(i) => {
-                    let uv = (radical_inverse(j, 2), radical_inverse(j, 3));
-                    let Some(p) = point_on(&geom.polys[i], uv) else {
+                    let Some(p) = point_on(&geom.polys[i], (h[0], h[1])) else {
                         continue;
                     };
                     (p, geom.normals[i])
                 }
                 Receiver::Point { at, normal, .. } => (at, normal),
             };
-            let s = point_in_opening(
-                src,
-                [
-                    radical_inverse(j, 5),
-                    radical_inverse(j, 7),
-                    radical_inverse(j, 11),
-                ],
-            );
+            let s = point_in_opening(src, [h[2], h[3], h[4]]);
             let w = lum.illuminance_from_lx(s, 1.0, p, normal);
             if w <= 0.0 {
                 continue;
             }
             self.open += w;
             *rays += 1;
-            if !geom.blocked(s, p, skip) {
+            if !occ.blocked(s, p) {
                 self.seen += w;
             }
         }
         self.done = self.done.max(n);
     }
 }
+
+/// The Halton points `1..=256` in the bases 2, 3 (on the patch) and 5, 7, 11 (on the
+/// opening), computed once: [`LEVELS`] never asks for more.
+static HALTON: LazyLock<Vec<[f64; 5]>> = LazyLock::new(|| {
+    let n = LEVELS[LEVELS.len() - 1];
+    (1..=n as u64)
+        .map(|j| [2, 3, 5, 7, 11].map(|b| radical_inverse(j, b)))
+        .collect()
+});
 
 /// The radical inverse of `j` in base `b` (the `j`-th Halton coordinate).
 fn radical_inverse(mut j: u64, b: u64) -> f64 {
@@ -249,47 +320,54 @@ fn concentric(s: f64, t: f64) -> (f64, f64) {
 /// through, and whether any is blocked. A shadow edge that crosses the patch separates
 /// its corners even where it slips between the Gauss points (a sliver of light along a
 /// table's edge, 16 % of a floor patch's light in the small room of tests/direct_budget).
-fn probe(geom: &Geometry, src: &Source, receiver: Receiver, rays: &mut u64) -> (bool, bool) {
+fn probe(
+    geom: &Geometry,
+    src: &Source,
+    receiver: Receiver,
+    occ: &Occluders,
+    rays: &mut u64,
+) -> (bool, bool) {
     let lum = src.lum;
     let (l, w) = lum.opening_m;
-    let rim: Vec<DVec3> = if l > 0.0 || w > 0.0 {
-        [(0.5, 0.0), (-0.5, 0.0), (0.0, 0.5), (0.0, -0.5)]
-            .iter()
-            .map(|&(a, b)| {
-                lum.position + lum.rotation * DVec3::new(INSET * a * l, INSET * b * w, 0.0)
-            })
-            .collect()
+    let ends = [(0.5, 0.0), (-0.5, 0.0), (0.0, 0.5), (0.0, -0.5)]
+        .map(|(a, b)| lum.position + lum.rotation * DVec3::new(INSET * a * l, INSET * b * w, 0.0));
+    let rim: &[DVec3] = if l > 0.0 || w > 0.0 {
+        &ends
     } else {
-        vec![lum.position]
+        std::slice::from_ref(&lum.position)
     };
-    let skip_own;
-    let (points, normal, skip): (Vec<DVec3>, DVec3, &[u32]) = match receiver {
-        Receiver::Patch(i) => {
-            skip_own = [i as u32];
-            let c = geom.centroids[i];
-            let corners = geom.polys[i].iter().map(|&v| c + (v - c) * INSET).collect();
-            (corners, geom.normals[i], &skip_own)
-        }
-        Receiver::Point { at, normal, skip } => (vec![at], normal, skip),
-    };
-    let (mut lit, mut dark) = (false, false);
-    for &p in &points {
-        for &s in &rim {
+    let mut seen = (false, false);
+    let mut from = |p: DVec3, normal: DVec3| {
+        for &s in rim {
             if normal.dot(s - p) <= 0.0 {
                 continue;
             }
             *rays += 1;
-            if geom.blocked(s, p, skip) {
-                dark = true;
+            if occ.blocked(s, p) {
+                seen.1 = true;
             } else {
-                lit = true;
+                seen.0 = true;
             }
-            if lit && dark {
-                return (true, true);
+            if seen.0 && seen.1 {
+                return true;
             }
         }
+        false
+    };
+    match receiver {
+        Receiver::Patch(i) => {
+            let c = geom.centroids[i];
+            for &v in &geom.polys[i] {
+                if from(c + (v - c) * INSET, geom.normals[i]) {
+                    break;
+                }
+            }
+        }
+        Receiver::Point { at, normal, .. } => {
+            from(at, normal);
+        }
     }
-    (lit, dark)
+    seen
 }
 
 /// How far toward the centre the probe's corners and rim points are drawn, so that a ray
