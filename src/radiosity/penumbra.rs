@@ -199,9 +199,7 @@ impl Sums {
         rays: &mut u64,
     ) {
         let lum = src.lum;
-        let halton = &*HALTON;
-        for k in self.done..n {
-            let h = halton[k];
+        for h in &HALTON[self.done..n.max(self.done)] {
             let (p, normal) = match receiver {
                 Receiver::Patch(i) => {
                     let Some(p) = point_on(&geom.polys[i], (h[0], h[1])) else {
