@@ -20,7 +20,7 @@
 //!   minimises samples when samples grow as 1 / error), and get a sub-source grid and
 //!   piece splits fine enough for it (half of it each).
 //! * **Shadow rays only where an occluder can lie** between the opening and the patch
-//!   (the occluder BVH tested against the shaft between them, [`super::shaft`]), and
+//!   (the occluder BVH tested against the capsule around the segment between them), and
 //!   **penumbrae measured, not modelled.** Such a pair always takes its share of the
 //!   budget: half for the unshadowed flux (the law and the pieces, no ray), half for the
 //!   part of it that gets past the occluders, measured on shadow rays between the patch's
@@ -179,7 +179,10 @@ fn pairs_of(geom: &Geometry, i: usize, sources: &[Source]) -> Vec<Pair> {
         };
         let near = (d - rp).max(1e-9);
         let w = geom.diameters_m[i] / near;
-        let shadows = penumbra::may_shadow(geom, src, Receiver::Patch(i));
+        let shadows = geom
+            .bvh
+            .as_ref()
+            .is_some_and(|b| b.near_segment(src.lum.position, c, reach, &[i as u32]));
         let law = LAW * (src.size_m / near).powi(2);
         let piece = PIECE * (w / PIECE_W).powi(2);
         let bound_lm = i_max * omega;

@@ -2,8 +2,8 @@
 //! same error budget as the patches ([`super::direct_budget`]): per luminaire a bound and
 //! a point-source estimate first; the smallest bounds taken unsampled while they fit in
 //! their share; the rest with a sub-source grid as fine as their share of the budget
-//! asks (the five-times rule at 1 %), and shadow rays only where an occluder meets the
-//! shaft between the point and the opening ([`super::shaft`]).
+//! asks (the five-times rule at 1 %), and shadow rays only where an occluder comes near
+//! the segment to the opening.
 
 use glam::DVec3;
 
@@ -73,12 +73,10 @@ pub(super) fn illuminance_within(
             0.0
         };
         let bound = i_max * inv2;
-        let at = Receiver::Point {
-            at: p,
-            normal: n,
-            skip,
-        };
-        let shadows = penumbra::may_shadow(geom, src, at);
+        let shadows = geom
+            .bvh
+            .as_ref()
+            .is_some_and(|b| b.near_segment(src.lum.position, p, src.radius_m, skip));
         let ratio = src.size_m / d.max(1e-9);
         let law = LAW * ratio * ratio;
         items.push(Contribution {

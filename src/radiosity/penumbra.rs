@@ -12,8 +12,9 @@
 //! pair's penumbra budget. A nested set reuses the rays of the one before it.
 //!
 //! Every ray of a pair lies in the shaft between the receiver and the opening
-//! ([`super::shaft`]): a pair whose shaft meets no occluder triangle is unshadowed and
-//! never comes here ([`may_shadow`]), and one whose shaft meets only a few tests its rays
+//! ([`super::shaft`]): a pair whose shaft meets no occluder triangle is in full light
+//! without a ray (the capsule test of the callers, which decides how the budget is
+//! shared, lets most pairs through), and one whose shaft meets only a few tests its rays
 //! on those few, not on the whole BVH (the same answers, without descending the tree).
 //!
 //! Two designs before this one cost more or erred more: refining the whole pair where its
@@ -32,17 +33,6 @@ use super::direct_budget::Source;
 use super::geometry::Geometry;
 use super::luminaire::OpeningKind;
 use super::shaft::{Shaft, opening_corners};
-
-/// Whether an occluder may block some shadow ray between `receiver` and `src`'s opening:
-/// false when the shaft between them (the hull of the receiver and the opening's box, in
-/// front of the receiver) meets no occluder triangle, so that every ray [`visible`] or a
-/// single centre-to-centre ray could cast gets through ([`super::shaft`]).
-pub(super) fn may_shadow(geom: &Geometry, src: &Source, receiver: Receiver) -> bool {
-    let Some(bvh) = &geom.bvh else {
-        return false;
-    };
-    bvh.meets_shaft(&shaft(geom, src, receiver), skip_of(&receiver, &mut [0]))
-}
 
 /// The shaft between `receiver` and `src`'s opening.
 fn shaft(geom: &Geometry, src: &Source, receiver: Receiver) -> Shaft {
@@ -87,6 +77,11 @@ impl<'a> Occluders<'a> {
             .as_ref()
             .and_then(|bvh| bvh.blockers(&shaft(geom, src, receiver), skip));
         Occluders { geom, few, skip }
+    }
+
+    /// No triangle meets the shaft: no ray of the pair can be blocked.
+    fn clear(&self) -> bool {
+        self.geom.bvh.is_none() || self.few.as_ref().is_some_and(Blockers::is_empty)
     }
 
     /// Whether the segment from `a` to `b` is blocked ([`Geometry::blocked`]).
@@ -140,6 +135,14 @@ pub fn visible(
 ) -> Visible {
     let mut own = [0];
     let occ = Occluders::new(geom, src, receiver, &mut own);
+    if occ.clear() {
+        // No occluder triangle meets the shaft: every ray gets through, as the probe's
+        // would, without casting them.
+        return Visible {
+            fraction: 1.0,
+            error: 0.0,
+        };
+    }
     let (lit, dark) = probe(geom, src, receiver, &occ, rays);
     if !(lit && dark) {
         let fraction = if dark { 0.0 } else { 1.0 };
