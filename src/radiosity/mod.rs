@@ -23,6 +23,7 @@ pub mod monte_carlo;
 mod near_field;
 mod penumbra;
 pub mod result;
+pub mod shaft;
 pub mod solve;
 pub mod stop;
 pub mod transport;
