@@ -9,6 +9,7 @@ mod diagrams_isolux;
 mod diagrams_road;
 mod diff;
 mod direct_budget;
+mod direct_budget_office;
 mod dump_schema;
 mod fit;
 mod formats_gonio;
