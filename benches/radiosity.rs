@@ -86,7 +86,7 @@ impl Checkpoint for Tracker<'_> {
 
 fn main() {
     if std::env::var("CANDELA_BENCH").as_deref() == Ok("office") {
-        office::run(vm_hwm_mb);
+        office::run_all(vm_hwm_mb);
         return;
     }
     let sizes: Vec<usize> = std::env::var("CANDELA_BENCH_SIZES")
