@@ -35,13 +35,28 @@
 //! that room 2.5e-3 RMS, as much as τ = 0.1 and 0.03 show; on 10 luminaires 1.1e-3 against
 //! 1.2e-3 at τ = 0.1 and 0.03). A `ref` row gives the reference's own cost.
 //!
+//! Cost: the direct stage grows faster than patches + luminaires (not analysed; every
+//! luminaire of the open room reaches every patch, so the pairs grow as their product): at
+//! τ = 0.3 over 1/10/40/100 luminaires at 0.25 m the least-squares exponent is 1.5 in CPU
+//! seconds (the 1-luminaire room's 0.1 s is at the 10 ms tick's resolution) and 1.7 in
+//! shadow rays; at τ = 0.1 over 1/10/40, 1.4 and 1.7 (measured 2026-12-22). The reference is most of each case's cost (614 of 1,070 CPU s for 100
+//! luminaires at 0.5 m). Measured per case (CPU seconds, all its runs): 35 for 1
+//! luminaire with the reference check, 112 for 10, 270 for the office at 0.5 m, 1,070 for
+//! 100 luminaires at 0.5 m; each halving of the patch size cost 1.7-2.0× at τ = 0.3. So
+//! the default cases take an estimated 3,800 CPU s, about 32 min on 2 idle cores (1,970
+//! of it for 100 luminaires at 0.25 m, 920 for the office at 0.125 m); without `40:0.125`
+//! about 24 min. Peak memory stays small: at τ = 0.3 1.5 GB for 100 luminaires at 0.25 m
+//! (379,583 patches, 4.7 M links) and 1.0 GB for the office at 0.125 m (330,512 patches,
+//! 2.0 M links); 1.8 GB for the reference of 100 luminaires at 0.5 m (183,043 patches,
+//! 11.9 M links).
+//!
 //! Peak memory is the process's VmHWM, reset (`/proc/self/clear_refs`) before each run, so
 //! it is that run's peak over what the process already held (the mesh, the earlier runs'
 //! results); the measured runs go before the reference so that its larger peak does not
 //! show in theirs (the reset also resets what `/usr/bin/time` reports as the maximum
-//! resident size: the process's peak is the largest of the rows'). At the end: a Markdown table, and the least-squares exponent of the
-//! direct stage's time and rays against patches + luminaires over the cases that share the
-//! first case's patch size.
+//! resident size: the process's peak is the largest of the rows'). At the end: a Markdown
+//! table, and the least-squares exponent of the direct stage's time and rays against
+//! patches + luminaires over the cases that share the first case's patch size.
 
 use std::path::Path;
 use std::time::Instant;
