@@ -10,6 +10,7 @@ mod diagrams_road;
 mod diff;
 mod direct_budget;
 mod direct_near;
+mod direct_budget_office;
 mod dump_schema;
 mod fit;
 mod formats_gonio;
