@@ -39,8 +39,9 @@ pub struct Args {
     /// The hierarchical solver's link tolerance (default 1e-3; see `solve --tolerance`).
     #[arg(long, value_name = "X", allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
-    /// The direct stage's relative error per patch (0, the default: the conserving stage,
-    /// every luminaire's flux on the patches to about 1e-6; e.g. 1e-2 for the budgeted one).
+    /// The direct stage's relative error per patch, as its error model states it
+    /// (default 0.1, where the patches err by 1-2 % area-weighted); 0 asks for the conserving
+    /// stage, every luminaire's flux on the patches to about 1e-6, slower.
     #[arg(long, value_name = "X", allow_negative_numbers = true)]
     pub direct_tolerance: Option<f64>,
     /// The view to render (a `[[view]]` name; default the first).

@@ -20,9 +20,12 @@ use crate::scene::{Scene, View};
 /// the energy rule with a safety budget, [`DEFAULT_RULE`].
 pub const DEFAULT_RENDER_STOP: &str = "histogram:1%,error:1%";
 
-/// The direct stage's default relative error per patch (`--direct-tolerance`); 0 is the
-/// conserving stage.
-pub const DEFAULT_DIRECT_TOLERANCE: f64 = 0.0;
+/// The direct stage's default relative error per patch (`--direct-tolerance`), the
+/// budget of [`crate::radiosity::direct_budget`]'s error model; 0 is the conserving stage.
+/// Measured at 0.1 (benches/radiosity_office.rs), the patches err by 1-2 % area-weighted
+/// and the work plane, whose points take their own budgeted rule at `--tolerance`, by
+/// about 0.1 % RMS.
+pub const DEFAULT_DIRECT_TOLERANCE: f64 = 0.1;
 
 /// The solver names, as `--help`, the README, the scene file and every message spell them.
 pub const SOLVER_NAMES: &str = "auto, cg, hierarchical, progressive";
@@ -176,23 +179,41 @@ impl Settings {
             })?,
             (None, None) => Solver::Auto,
         };
-        let tolerance = match flags.tolerance {
-            None => hierarchy::DEFAULT_TOLERANCE,
-            Some(x) if x.is_finite() && x >= 0.0 => x,
-            Some(x) => {
-                return Err(SettingsError::flag(
-                    "--tolerance",
+        let pick = |flag: Option<f64>, name, scene_value: Option<(f64, Pos)>, key| match flag {
+            Some(x) => (Some(x), Origin::Flag(name)),
+            None => match scene_value {
+                Some((x, pos)) => (Some(x), from_scene(key, Some(pos))),
+                None => (None, Origin::Flag(name)),
+            },
+        };
+        let bad = |origin: Origin, message: String| SettingsError { origin, message };
+        let tolerance = match pick(
+            flags.tolerance,
+            "--tolerance",
+            scene.solve.tolerance,
+            "[solve] tolerance",
+        ) {
+            (None, _) => hierarchy::DEFAULT_TOLERANCE,
+            (Some(x), _) if x.is_finite() && x >= 0.0 => x,
+            (Some(x), origin) => {
+                return Err(bad(
+                    origin,
                     format!("{x}: expected a finite number >= 0, e.g. 1e-3"),
                 ));
             }
         };
-        let direct_tolerance = match flags.direct_tolerance {
-            None => DEFAULT_DIRECT_TOLERANCE,
-            Some(x) if x.is_finite() && (0.0..1.0).contains(&x) => x,
-            Some(x) => {
-                return Err(SettingsError::flag(
-                    "--direct-tolerance",
-                    format!("{x}: expected a number from 0 (conserving) to below 1, e.g. 1e-2"),
+        let direct_tolerance = match pick(
+            flags.direct_tolerance,
+            "--direct-tolerance",
+            scene.solve.direct_tolerance,
+            "[solve] direct_tolerance",
+        ) {
+            (None, _) => DEFAULT_DIRECT_TOLERANCE,
+            (Some(x), _) if x.is_finite() && (0.0..1.0).contains(&x) => x,
+            (Some(x), origin) => {
+                return Err(bad(
+                    origin,
+                    format!("{x}: expected a number from 0 (conserving) to below 1, e.g. 0.1"),
                 ));
             }
         };

@@ -265,7 +265,9 @@ pub(super) fn allocate(items: &[Contribution], tol: f64) -> (Vec<Share>, f64) {
     let mut skipped = 0.0;
     let mut first = 0;
     for &k in &order {
-        if !(skipped + items[k].bound <= SKIP_SHARE * tol * total) {
+        // An unbounded contribution (a point inside the opening's sphere) is never skipped.
+        let bound = items[k].bound;
+        if !bound.is_finite() || skipped + bound > SKIP_SHARE * tol * total {
             break;
         }
         skipped += items[k].bound;
@@ -395,7 +397,7 @@ fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out
     let counts = src.lum.grid_counts(FIVE_TIMES * cell);
     // Nearer than the capped grid can serve (a ceiling over the luminaire), the opening is
     // taken whole ([`near_field`]).
-    let subs = if near_field::grid_is_capped(src, counts, cell) {
+    let subs = if near_field::needed(src, counts, cell, p.near_m) {
         let rp = 0.5 * geom.diameters_m[i];
         near_field::sub_sources(src, counts, geom.centroids[i], rp, r_law)
     } else {

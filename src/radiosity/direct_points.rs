@@ -110,7 +110,7 @@ pub(super) fn illuminance_within(
         let r_law = if shadows { PENUMBRA_SHARE_REST * r } else { r };
         let cell = d * (r_law / LAW).sqrt();
         let counts = src.lum.grid_counts(FIVE_TIMES * cell);
-        let subs = if near_field::grid_is_capped(src, counts, cell) {
+        let subs = if near_field::needed(src, counts, cell, d) {
             near_field::sub_sources(src, counts, p, 0.0, r_law)
         } else {
             src.lum.sub_source_grid(counts)

@@ -7,27 +7,38 @@
 //! cells as point sources. The patches over the table-chair room's downlight read 1,038
 //! lx at one budget and 406 at another: the aliasing of two grids.
 //!
-//! A receiver the capped grid cannot serve within its budget splits the grid's cells
-//! where they are near it: a cell whose law error `LAW (c/d)²` at its own distance d
-//! exceeds the budget is split in two along each axis of the opening, up to
-//! [`MAX_LEVELS`] times, its share of the intensity divided among its children. The far
+//! A receiver nearer than five times the capped grid's cells splits the cells near it:
+//! the cell of largest law error, `LAW (c/d)²` at its own distance d times its estimated
+//! light there, is halved along each axis of the opening (its share of the intensity
+//! divided among its children), until the errors sum to the receiver's budget or
+//! [`MAX_SUB_SOURCES_NEAR`] cells are made, up to [`MAX_LEVELS`] times per cell. The far
 //! cells stay whole, so a receiver pays for the few cells under it, not for a fine grid
-//! over the whole opening.
+//! over the whole opening, and a cell that sends it nothing is never split.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
 
 use glam::DVec3;
 
 use super::direct_budget::{LAW, Source};
+use super::luminaire::FIVE_TIMES;
 
 /// Splits of a cell of the capped grid at most (cells 2^-6 of its size).
 pub const MAX_LEVELS: u32 = 6;
 
-/// Whether the sub-source grid `counts` is capped: its cells come out larger than
-/// `cell_m` on some axis, so the five-times rule does not hold at that distance.
-pub(super) fn grid_is_capped(src: &Source, counts: [usize; 3], cell_m: f64) -> bool {
-    sizes(src)
+/// Whether a receiver `near_m` from the opening, which asked for cells of `cell_m`, needs
+/// the near cells split: the grid `counts` is capped (its cells come out larger than
+/// asked) and the receiver is nearer than five times its cells, where the law errs by
+/// more than 1 %. Farther receivers keep the capped grid, whose error then exceeds a
+/// tight budget by less than that (splitting there cost thousands of sub-sources per
+/// patch on every wall at τ = 1e-3).
+pub(super) fn needed(src: &Source, counts: [usize; 3], cell_m: f64, near_m: f64) -> bool {
+    let got = sizes(src)
         .iter()
         .zip(counts)
-        .any(|(&s, n)| s / n.max(1) as f64 > cell_m * (1.0 + 1e-9))
+        .map(|(&s, n)| s / n.max(1) as f64)
+        .fold(0.0f64, f64::max);
+    got > cell_m * (1.0 + 1e-9) && near_m < FIVE_TIMES * got
 }
 
 fn sizes(src: &Source) -> [f64; 3] {
@@ -36,7 +47,9 @@ fn sizes(src: &Source) -> [f64; 3] {
 }
 
 /// The sub-sources (position, share) for a receiver at `at` of radius `radius_m`: the
-/// grid `counts` with its cells split where their law error exceeds `rel`.
+/// grid `counts` with the cells of largest law error split first (each cell's error
+/// `LAW (c/d)²` times its estimated contribution `share I / d²`), until the errors sum
+/// to [`MODEL_SHARE`] of `rel` of the estimated total or [`MAX_SUB_SOURCES_NEAR`] cells are reached.
 pub(super) fn sub_sources(
     src: &Source,
     counts: [usize; 3],
@@ -45,18 +58,97 @@ pub(super) fn sub_sources(
     rel: f64,
 ) -> Vec<(DVec3, f64)> {
     let s = sizes(src);
-    let cell = [0, 1, 2].map(|k| s[k] / counts[k].max(1) as f64);
-    let mut out = Vec::new();
+    let size = [0, 1, 2].map(|k| s[k] / counts[k].max(1) as f64);
+    let mut heap = BinaryHeap::new();
+    let (mut total, mut error) = (0.0, 0.0);
+    let mut seq = 0u64;
+    let mut push = |heap: &mut BinaryHeap<Queued>, c: Cell, total: &mut f64, error: &mut f64| {
+        let q = judge(src, c, at, radius_m);
+        *total += q.light;
+        *error += q.error;
+        seq += 1;
+        heap.push(Queued { q, seq });
+    };
     for (centre, share) in src.lum.sub_source_grid(counts) {
         let c = Cell {
             centre,
-            size: cell,
+            size,
             share,
             level: 0,
         };
-        split(src, c, at, radius_m, rel, &mut out);
+        push(&mut heap, c, &mut total, &mut error);
     }
-    out
+    while error > MODEL_SHARE * rel * total && heap.len() < MAX_SUB_SOURCES_NEAR {
+        let Some(Queued { q, .. }) = heap.pop() else {
+            break;
+        };
+        if q.cell.level >= MAX_LEVELS || q.error <= 0.0 {
+            heap.push(Queued { q, seq: 0 });
+            break;
+        }
+        total -= q.light;
+        error -= q.error;
+        for child in children(src, q.cell) {
+            push(&mut heap, child, &mut total, &mut error);
+        }
+    }
+    let mut out: Vec<(u64, DVec3, f64)> = heap
+        .into_iter()
+        .map(|x| (x.seq, x.q.cell.centre, x.q.cell.share))
+        .collect();
+    // In the order the cells were made, whatever the heap's layout.
+    out.sort_by_key(|x| x.0);
+    out.into_iter().map(|(_, c, s)| (c, s)).collect()
+}
+
+/// A cell with its estimated light and law error at the receiver (same unit, any scale).
+#[derive(Debug, Clone, Copy)]
+struct Judged {
+    cell: Cell,
+    light: f64,
+    error: f64,
+}
+
+fn judge(src: &Source, cell: Cell, at: DVec3, radius_m: f64) -> Judged {
+    let half_diag =
+        0.5 * (cell.size[0].powi(2) + cell.size[1].powi(2) + cell.size[2].powi(2)).sqrt();
+    let largest = cell.size.iter().fold(0.0f64, |a, &b| a.max(b));
+    let to = at - cell.centre;
+    let d = (to.length() - radius_m - half_diag).max(1e-3 * largest.max(1e-6));
+    let light = cell.share * src.lum.intensity_toward_cd(to) / (d * d);
+    let law = (LAW * (largest / d).powi(2)).min(1.0);
+    Judged {
+        cell,
+        light,
+        error: light * law,
+    }
+}
+
+/// A judged cell in the queue: largest error first, then the earlier made.
+#[derive(Debug, Clone, Copy)]
+struct Queued {
+    q: Judged,
+    seq: u64,
+}
+
+impl PartialEq for Queued {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Queued {}
+impl PartialOrd for Queued {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Queued {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.q
+            .error
+            .total_cmp(&other.q.error)
+            .then(other.seq.cmp(&self.seq))
+    }
 }
 
 /// A cell of the opening: world centre, local sizes, share of the intensity, level.
@@ -68,32 +160,34 @@ struct Cell {
     level: u32,
 }
 
-fn split(src: &Source, c: Cell, at: DVec3, radius_m: f64, rel: f64, out: &mut Vec<(DVec3, f64)>) {
-    let half_diag = 0.5 * (c.size[0].powi(2) + c.size[1].powi(2) + c.size[2].powi(2)).sqrt();
-    let largest = c.size.iter().fold(0.0f64, |a, &b| a.max(b));
-    let d = (c.centre - at).length() - radius_m - half_diag;
-    let fine = d > 0.0 && LAW * (largest / d).powi(2) <= rel;
-    if fine || c.level >= MAX_LEVELS || largest <= 0.0 {
-        out.push((c.centre, c.share));
-        return;
-    }
+/// The cell halved along each axis of the opening that has a size.
+fn children(src: &Source, c: Cell) -> Vec<Cell> {
     let axes: Vec<usize> = (0..3).filter(|&k| c.size[k] > 0.0).collect();
-    let children = 1usize << axes.len();
+    let n = 1usize << axes.len();
     let rot = src.lum.rotation;
-    for m in 0..children {
-        let mut offset = DVec3::ZERO;
-        let mut size = c.size;
-        for (bit, &k) in axes.iter().enumerate() {
-            let sign = if m >> bit & 1 == 1 { 0.25 } else { -0.25 };
-            offset[k] = sign * c.size[k];
-            size[k] = 0.5 * c.size[k];
-        }
-        let child = Cell {
-            centre: c.centre + rot * offset,
-            size,
-            share: c.share / children as f64,
-            level: c.level + 1,
-        };
-        split(src, child, at, radius_m, rel, out);
-    }
+    (0..n)
+        .map(|m| {
+            let mut offset = DVec3::ZERO;
+            let mut size = c.size;
+            for (bit, &k) in axes.iter().enumerate() {
+                let sign = if m >> bit & 1 == 1 { 0.25 } else { -0.25 };
+                offset[k] = sign * c.size[k];
+                size[k] = 0.5 * c.size[k];
+            }
+            Cell {
+                centre: c.centre + rot * offset,
+                size,
+                share: c.share / n as f64,
+                level: c.level + 1,
+            }
+        })
+        .collect()
 }
+
+/// The law's model understates a cell's error where the receiver sees the opening
+/// obliquely (points beyond its edge, tests/direct_near.rs): the cells are split until
+/// the model's errors sum to this part of the budget.
+const MODEL_SHARE: f64 = 0.25;
+
+/// Sub-sources for one near receiver at most.
+pub const MAX_SUB_SOURCES_NEAR: usize = 128;

@@ -237,7 +237,7 @@ static HALTON: LazyLock<Vec<[f64; 5]>> = LazyLock::new(|| {
 });
 
 /// The radical inverse of `j` in base `b` (the `j`-th Halton coordinate).
-pub(super) fn radical_inverse(mut j: u64, b: u64) -> f64 {
+fn radical_inverse(mut j: u64, b: u64) -> f64 {
     let (mut x, mut scale) = (0.0, 1.0 / b as f64);
     while j > 0 {
         x += (j % b) as f64 * scale;
@@ -250,7 +250,7 @@ pub(super) fn radical_inverse(mut j: u64, b: u64) -> f64 {
 /// The point of polygon `poly` at `(u, v)` in [0, 1)²: a quad's bilinear map (even by
 /// area on the rectangles and parallelograms the mesher makes), or a triangle of the fan
 /// chosen by area and the point spread evenly in it; `None` for a degenerate polygon.
-pub(super) fn point_on(poly: &[DVec3], (u, v): (f64, f64)) -> Option<DVec3> {
+fn point_on(poly: &[DVec3], (u, v): (f64, f64)) -> Option<DVec3> {
     if poly.len() == 4 {
         let [p0, p1, p2, p3] = [poly[0], poly[1], poly[2], poly[3]];
         let p = p0 * ((1.0 - u) * (1.0 - v))
@@ -282,7 +282,7 @@ pub(super) fn point_on(poly: &[DVec3], (u, v): (f64, f64)) -> Option<DVec3> {
 /// The point of `src`'s opening at `(s, t, h)` in [0, 1)³: a rectangle or box directly, an
 /// ellipse (or elliptic cylinder, ellipsoid) through the concentric map of the square onto
 /// the disc, spread evenly by area.
-pub(super) fn point_in_opening(src: &Source, [s, t, h]: [f64; 3]) -> DVec3 {
+fn point_in_opening(src: &Source, [s, t, h]: [f64; 3]) -> DVec3 {
     let lum = src.lum;
     let (l, w) = lum.opening_m;
     let height = lum.opening_height_m;

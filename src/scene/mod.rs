@@ -527,6 +527,11 @@ pub struct SolveSettings {
     pub stop_pos: Option<Pos>,
     /// Where the solver's value stands.
     pub solver_pos: Option<Pos>,
+    /// The hierarchy's link tolerance (as `--tolerance`), with where it stands.
+    pub tolerance: Option<(f64, Pos)>,
+    /// The direct stage's relative error per patch (as `--direct-tolerance`), with where
+    /// it stands.
+    pub direct_tolerance: Option<(f64, Pos)>,
 }
 
 /// What [`load`] returns: the scene, its warnings (typed; `Display` is the GNU form) and every

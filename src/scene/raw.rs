@@ -139,6 +139,8 @@ pub struct RawMesh {
 pub struct RawSolve {
     pub stop: Option<Spanned<String>>,
     pub solver: Option<Spanned<String>>,
+    pub tolerance: Option<Spanned<f64>>,
+    pub direct_tolerance: Option<Spanned<f64>>,
 }
 
 /// A reflectance: one grey number or `[r, g, b]`.

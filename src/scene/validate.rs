@@ -107,6 +107,14 @@ pub fn parse(text: &str, base: &Path, file: &Path) -> Result<Loaded, SceneError>
             solver: s.solver.as_ref().map(|v| v.get_ref().clone()),
             stop_pos: s.stop.as_ref().map(|v| pos_of(text, v.span().start)),
             solver_pos: s.solver.as_ref().map(|v| pos_of(text, v.span().start)),
+            tolerance: s
+                .tolerance
+                .as_ref()
+                .map(|v| (*v.get_ref(), pos_of(text, v.span().start))),
+            direct_tolerance: s
+                .direct_tolerance
+                .as_ref()
+                .map(|v| (*v.get_ref(), pos_of(text, v.span().start))),
         },
         None => SolveSettings::default(),
     };
