@@ -10,10 +10,11 @@
 //! A receiver nearer than five times the capped grid's cells splits the cells near it:
 //! the cell of largest law error, `LAW (c/d)²` at its own distance d times its estimated
 //! light there, is halved along each axis of the opening (its share of the intensity
-//! divided among its children), until the errors sum to the receiver's budget or
-//! [`MAX_SUB_SOURCES_NEAR`] cells are made, up to [`MAX_LEVELS`] times per cell. The far
+//! divided among its children), until the errors sum to a quarter of the receiver's
+//! budget or [`MAX_SUB_SOURCES_NEAR`] cells are made, up to [`MAX_LEVELS`] times per cell. The far
 //! cells stay whole, so a receiver pays for the few cells under it, not for a fine grid
-//! over the whole opening, and a cell that sends it nothing is never split.
+//! over the whole opening, and a cell that sends it nothing is never split. The cap
+//! leaves about 2 % on a ceiling 5 cm over a 0.6 m opening (tests/direct_near.rs).
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
