@@ -167,9 +167,13 @@ pub const DIRECT: &[&str] = &[
 /// distribution over the opening's angular size, 1.5 % off at 4 m at a sharp kink of a
 /// 0.27 m opening's table.
 pub const FAR_FIELD: &[&str] = &["-ab", "0", "-dj", "0", "-ds", "0", "-dt", "0", "-dc", "1"];
-/// The coarse interreflection run of the tests.
+/// The coarse interreflection run of the tests. Correlated sampling (`-u-`) makes a run
+/// repeatable: the same points give the same answer on every machine with the same
+/// rtrace, so a test cannot pass or fail by the draw (with `-u+` a CI run drew the
+/// furnished office's mean 3σ low and failed). A different warm-up count before the points
+/// starts them at another place in the sequence: an independent estimate.
 pub const COARSE: &[&str] = &[
-    "-u+", "-ab", "6", "-ad", "256", "-as", "0", "-aa", "0", "-lw", "1e-4", "-dj", "0", "-ds",
+    "-u-", "-ab", "6", "-ad", "256", "-as", "0", "-aa", "0", "-lw", "1e-4", "-dj", "0", "-ds",
     "0.01", "-dt", "0", "-dc", "1",
 ];
 /// The high-quality run of the benchmark.

@@ -77,37 +77,46 @@ fn direct_matches_rtrace_in_the_offices() {
     );
 }
 
+/// Warm-up counts of the coarse runs: each starts rtrace's correlated sequence elsewhere.
+const WARMUPS: [usize; 4] = [0, 7, 13, 29];
+
 /// Both engines' interreflected light on a case: (candela's mean, Radiance's mean, the
-/// bound), over both grids' points that are not inside solids.
+/// bound), over both grids' points that are not inside solids. Radiance's is the mean of
+/// the [`WARMUPS`] runs; the bound is 4σ of that mean, σ from each point's spread over the
+/// runs (with `-aa 0` the points are independent), plus 0.5 %.
 pub fn interreflection(rad: &Radiance, case: Case, n: u32, run: &CandelaRun) -> (f64, f64, f64) {
     let dir = work_dir(&format!("inter_{case:?}"));
     let scene = case.scene(&dir, n);
     export(rad, &scene, &dir);
     let (grids, _) = candela_grids(&scene, run);
-    let (mut ours, mut r1, mut r2) = (Vec::new(), Vec::new(), Vec::new());
+    let mut ours = Vec::new();
+    let mut runs: Vec<Vec<f64>> = vec![Vec::new(); WARMUPS.len()];
     for (g, values) in scene.grids.iter().zip(&grids) {
         let pts = g.points();
         let d = rad.lux(&dir, DIRECT, &pts, g.normal(), 0);
-        let a = rad.lux(&dir, COARSE, &pts, g.normal(), 0);
-        let b = rad.lux(&dir, COARSE, &pts, g.normal(), 7);
+        let r: Vec<Vec<f64>> = WARMUPS
+            .iter()
+            .map(|&w| rad.lux(&dir, COARSE, &pts, g.normal(), w))
+            .collect();
         for (k, v) in values.iter().enumerate() {
             if !v.inside {
                 ours.push(v.lux - v.direct_lux);
-                r1.push(a[k] - d[k]);
-                r2.push(b[k] - d[k]);
+                for (run, all) in runs.iter_mut().zip(&r) {
+                    run.push(all[k] - d[k]);
+                }
             }
         }
     }
-    let n = ours.len() as f64;
-    let var: f64 = r1
-        .iter()
-        .zip(&r2)
-        .map(|(a, b)| (a - b).powi(2))
-        .sum::<f64>()
-        / n
-        / 2.0;
-    let sigma_mean = (var / (2.0 * n)).sqrt();
-    let theirs = 0.5 * (mean(&r1) + mean(&r2));
+    let (points, m) = (ours.len() as f64, WARMUPS.len() as f64);
+    let var_sum: f64 = (0..ours.len())
+        .map(|k| {
+            let at: Vec<f64> = runs.iter().map(|r| r[k]).collect();
+            let mu = mean(&at);
+            at.iter().map(|x| (x - mu).powi(2)).sum::<f64>() / (m - 1.0)
+        })
+        .sum();
+    let sigma_mean = (var_sum / m).sqrt() / points;
+    let theirs = mean(&runs.iter().map(|r| mean(r)).collect::<Vec<_>>());
     (mean(&ours), theirs, 4.0 * sigma_mean + 0.005 * theirs)
 }
 
@@ -148,12 +157,12 @@ fn interreflection_within_radiance_noise_table_and_chair() {
 /// light was 3 % above Radiance's (and the direct light 8 % high in the desks' shadows).
 /// The direct part is checked per point (0.5 %) in the furniture's shadows, where a shadow
 /// ray in the plane of a patch edge used to pass (see `edge.rs`); the interreflected part
-/// within the coarse run's noise, which at this size is about 5.5 %: too loose to catch
-/// 3 % alone (the benchmark's high-quality run is the 0.5 % check).
+/// within the coarse runs' noise, which at this size is about 6 % (32 points, 4 runs): too
+/// loose to catch 3 % alone (the benchmark's high-quality run is the 0.5 % check). It
+/// failed once in CI when each run drew its own random numbers (`-u+`): candela's figure
+/// was the bit-identical 148.012 lx, Radiance's two runs averaged 139.6 lx where eight more
+/// ranged 142.8-153.0.
 #[test]
-#[ignore = "CI of 2026-12-22 after that session's merges: +6.00 % against Radiance's coarse \
-            run, bound 5.73 %; cause not found (this path uses the conserving direct stage, \
-            not the new default); run with --ignored"]
 fn furnished_office_interreflection_excess() {
     check_interreflection("furnished_office_excess", Case::FurnishedOffice, 4);
 }
