@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::model::{direction_to_c_gamma, direction_to_gamma};
 use super::{IntensityModel, LuminaireInfo, SourceDetails};
 
 /// The symmetry that completes the stored C-planes to the full circle.
@@ -317,7 +318,7 @@ impl Distribution {
         if gamma_deg < g[0] || gamma_deg > g[n - 1] {
             return 0.0;
         }
-        let j = match g.binary_search_by(|x| x.total_cmp(&gamma_deg)) {
+        let j = match locate(g, gamma_deg) {
             Ok(j) => return row[j],
             Err(j) => j, // g[j-1] < gamma < g[j]
         };
@@ -387,7 +388,7 @@ impl IntensityModel for Distribution {
             return self.plane_intensity_cd(0, gamma_deg);
         }
         // Find the bracketing planes; for a full circle, wrap from the last plane to the first.
-        let (i0, i1, t) = match cs.binary_search_by(|x| x.total_cmp(&c)) {
+        let (i0, i1, t) = match locate(cs, c) {
             Ok(i) => (i, i, 0.0),
             Err(_) if c < cs[0] || c > cs[n - 1] => {
                 if self.symmetry == Symmetry::None {
@@ -415,6 +416,37 @@ impl IntensityModel for Distribution {
     fn info(&self) -> &LuminaireInfo {
         &self.info
     }
+    fn intensity_toward_cd(&self, x: f64, y: f64, z: f64) -> f64 {
+        // One plane (rotational symmetry): C plays no part, as in `intensity_cd`.
+        if self.c_deg.len() == 1 {
+            return self.plane_intensity_cd(0, direction_to_gamma(x, y, z));
+        }
+        let (c, g) = direction_to_c_gamma(x, y, z);
+        self.intensity_cd(c, g)
+    }
+}
+
+/// Where `x` falls in the strictly increasing `v`, as `v.binary_search_by(total_cmp)`
+/// answers, found first near where an even spacing puts it: most files step their
+/// angles evenly, and the guess or a neighbour of it is then the answer.
+fn locate(v: &[f64], x: f64) -> Result<usize, usize> {
+    use std::cmp::Ordering::{Equal, Less};
+    let n = v.len();
+    if n >= 2 {
+        let guess = (x - v[0]) / (v[n - 1] - v[0]) * (n - 1) as f64;
+        if guess >= 0.0 && guess.is_finite() {
+            let j = (guess as usize).min(n - 2);
+            for k in [j, j.saturating_sub(1), (j + 1).min(n - 2)] {
+                match (v[k].total_cmp(&x), x.total_cmp(&v[k + 1])) {
+                    (Equal, _) => return Ok(k),
+                    (Less, Equal) => return Ok(k + 1),
+                    (Less, Less) => return Err(k + 1),
+                    _ => {}
+                }
+            }
+        }
+    }
+    v.binary_search_by(|y| y.total_cmp(&x))
 }
 
 #[cfg(test)]
@@ -503,5 +535,64 @@ mod tests {
         assert_eq!(d.intensity_cd(-1e-18, 0.0), 1.0);
         assert_eq!(d.intensity_cd(f64::NAN, 0.0), 0.0);
         assert_eq!(d.intensity_cd(0.0, f64::NAN), 0.0);
+    }
+
+    /// `locate` answers as the binary search does, on even and uneven angle lists, at the
+    /// angles themselves, between them, outside them and at -0.0.
+    #[test]
+    fn locate_agrees_with_binary_search() {
+        let lists: Vec<Vec<f64>> = vec![
+            (0..37).map(|k| 5.0 * k as f64).collect(),
+            vec![0.0, 0.5, 1.0, 2.5, 5.0, 10.0, 30.0, 60.0, 90.0],
+            vec![-0.0, 90.0],
+            vec![0.0, 1e-9, 180.0],
+            (0..73)
+                .map(|k| 2.5 * k as f64)
+                .chain([181.0, 200.0])
+                .collect(),
+        ];
+        for v in &lists {
+            let mut xs: Vec<f64> = v.clone();
+            xs.extend(v.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+            xs.extend([-1.0, -0.0, 0.0, 1e-300, 179.999999, 180.0, 361.0]);
+            xs.extend(v.iter().map(|g| g.next_up()));
+            for &x in &xs {
+                let want = v.binary_search_by(|y| y.total_cmp(&x));
+                assert_eq!(locate(v, x), want, "{x} in {v:?}");
+            }
+        }
+    }
+
+    /// The C-free lookup of a one-plane distribution gives the bits of the (C, gamma) one.
+    #[test]
+    fn rotational_lookup_skips_c_and_keeps_the_bits() {
+        let g: Vec<f64> = (0..37).map(|k| 5.0 * k as f64).collect();
+        let v: Vec<f64> = g
+            .iter()
+            .map(|x| 1000.0 * (x.to_radians().cos()).max(0.0) + x)
+            .collect();
+        let d = dist(vec![0.0], g, v, Symmetry::Rotational);
+        let mut z = 0x1234_5678_9abc_def0u64;
+        let mut next = || {
+            z ^= z << 13;
+            z ^= z >> 7;
+            z ^= z << 17;
+            (z >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for _ in 0..10_000 {
+            let (x, y, w) = (next(), next(), next());
+            let (c, gamma) = direction_to_c_gamma(x, y, w);
+            let want = d.intensity_cd(c, gamma);
+            assert_eq!(d.intensity_toward_cd(x, y, w).to_bits(), want.to_bits());
+        }
+        for (x, y, w) in [
+            (0.0, 0.0, -1.0),
+            (0.0, 0.0, 1.0),
+            (0.0, 0.0, 0.0),
+            (1.0, 0.0, 0.0),
+        ] {
+            let (c, gamma) = direction_to_c_gamma(x, y, w);
+            assert_eq!(d.intensity_toward_cd(x, y, w), d.intensity_cd(c, gamma));
+        }
     }
 }

@@ -62,7 +62,7 @@ pub use from_ies::from_ies;
 pub use from_ldt::from_ldt;
 pub use info::{LuminaireInfo, LuminousShape, SourceFormat};
 pub use metrics::{Metrics, metrics};
-pub use model::{IntensityModel, direction_to_c_gamma};
+pub use model::{IntensityModel, direction_to_c_gamma, direction_to_gamma};
 pub use to_ies::to_ies;
 pub use to_ldt::to_ldt;
 pub use units::Units;

@@ -10,6 +10,25 @@ pub trait IntensityModel: Send + Sync {
     fn intensity_cd(&self, c_deg: f64, gamma_deg: f64) -> f64;
     /// The luminaire's header data.
     fn info(&self) -> &LuminaireInfo;
+    /// Intensity in cd toward a direction `(x, y, z)` in the luminaire's frame (any
+    /// length). A model whose intensity does not depend on C may answer without it: the
+    /// direct stage asks this tens of millions of times, and C costs an `atan2`.
+    fn intensity_toward_cd(&self, x: f64, y: f64, z: f64) -> f64 {
+        let (c, g) = direction_to_c_gamma(x, y, z);
+        self.intensity_cd(c, g)
+    }
+}
+
+/// Gamma in degrees of a direction in the luminaire's frame, in [0, 180] (0 for the zero
+/// vector), as [`direction_to_c_gamma`] gives it.
+pub fn direction_to_gamma(x: f64, y: f64, z: f64) -> f64 {
+    let r = (x * x + y * y + z * z).sqrt();
+    if r == 0.0 {
+        return 0.0;
+    }
+    let horizontal = (x * x + y * y).sqrt();
+    // atan2 keeps full precision near nadir and zenith, where acos(-z/r) would not.
+    horizontal.atan2(-z).to_degrees() + 0.0
 }
 
 /// (C, gamma) in degrees of a direction given in the luminaire's frame (x along C0,
@@ -19,9 +38,7 @@ pub fn direction_to_c_gamma(x: f64, y: f64, z: f64) -> (f64, f64) {
     if r == 0.0 {
         return (0.0, 0.0);
     }
-    let horizontal = (x * x + y * y).sqrt();
-    // atan2 keeps full precision near nadir and zenith, where acos(-z/r) would not.
-    let gamma = horizontal.atan2(-z).to_degrees();
+    let gamma = direction_to_gamma(x, y, z);
     let mut c = y.atan2(x).to_degrees();
     if c < 0.0 {
         c += 360.0;
@@ -29,5 +46,5 @@ pub fn direction_to_c_gamma(x: f64, y: f64, z: f64) -> (f64, f64) {
     if c >= 360.0 {
         c -= 360.0;
     }
-    (c + 0.0, gamma + 0.0)
+    (c + 0.0, gamma)
 }

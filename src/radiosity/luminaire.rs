@@ -5,7 +5,7 @@ use std::sync::Arc;
 use glam::{DMat3, DVec3};
 
 use super::form_factor::gauss_legendre;
-use crate::photometry::{IntensityModel, LuminousShape, direction_to_c_gamma};
+use crate::photometry::{IntensityModel, LuminousShape};
 
 /// Below this many opening sizes a luminaire is split into sub-sources (the five-times rule:
 /// the point-source law errs by about 1% at five times the opening's size).
@@ -98,8 +98,7 @@ impl Luminaire {
     /// Intensity in cd towards a world direction (any length), dimming applied.
     pub fn intensity_toward_cd(&self, dir: DVec3) -> f64 {
         let local = self.rotation.transpose() * dir;
-        let (c, g) = direction_to_c_gamma(local.x, local.y, local.z);
-        self.model.intensity_cd(c, g) * self.flux_scale
+        self.model.intensity_toward_cd(local.x, local.y, local.z) * self.flux_scale
     }
 
     /// Illuminance, lx, at `p` (unit normal `n`) from `share` of this luminaire's
