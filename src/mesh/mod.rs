@@ -25,7 +25,9 @@ use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 pub use build::{MeshError, MeshReport, SLIVER_ASPECT, build, build_with_report};
-pub use refine::{RefineReport, RefineRule, refine, refine_oriented, refine_with_report};
+pub use refine::{
+    Illuminance, RefineReport, RefineRule, refine, refine_oriented, refine_with_report,
+};
 
 /// One patch: a planar triangle or quad with shared vertices.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -42,9 +42,10 @@
 //! lowered by the excess (illuminance values are cached by position, so a redo costs only
 //! the bookkeeping), and if that does not converge the coarse mesh is returned.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 use glam::DVec3;
+use rayon::prelude::*;
 
 use super::polygon::{area_normal, centroid};
 use super::{Mesh, Patch};
@@ -103,18 +104,18 @@ pub struct RefineReport {
 }
 
 /// Refine with an illuminance that depends on the point only.
-pub fn refine(mesh: &Mesh, illuminance: &dyn Fn(DVec3) -> f64, rule: &RefineRule) -> Mesh {
+pub fn refine(mesh: &Mesh, illuminance: &(dyn Fn(DVec3) -> f64 + Sync), rule: &RefineRule) -> Mesh {
     refine_with_report(mesh, &|p, _n| illuminance(p), rule).0
 }
 
 /// Refine with the illuminance on a surface of unit normal `n` at point `p`: `E(p, n)`.
-pub fn refine_oriented(
-    mesh: &Mesh,
-    illuminance: &dyn Fn(DVec3, DVec3) -> f64,
-    rule: &RefineRule,
-) -> Mesh {
+pub fn refine_oriented(mesh: &Mesh, illuminance: &Illuminance<'_>, rule: &RefineRule) -> Mesh {
     refine_with_report(mesh, illuminance, rule).0
 }
+
+/// The illuminance `E(p, n)` the rule judges by: evaluated in parallel, a level's points
+/// at a time ([`Memo::prefetch`]).
+pub type Illuminance<'a> = dyn Fn(DVec3, DVec3) -> f64 + Sync + 'a;
 
 /// Illuminance values by (position, normal) bits: a vertex is shared only within one
 /// surface, but a hand-built mesh may share it across normals; keyed by position so that a
@@ -128,7 +129,7 @@ fn bits(v: DVec3) -> [u64; 3] {
 /// [`refine_oriented`], also saying how much work it did.
 pub fn refine_with_report(
     mesh: &Mesh,
-    illuminance: &dyn Fn(DVec3, DVec3) -> f64,
+    illuminance: &Illuminance<'_>,
     rule: &RefineRule,
 ) -> (Mesh, RefineReport) {
     if rule.max_depth == 0 || mesh.patches.is_empty() {
@@ -167,7 +168,7 @@ pub fn refine_with_report(
 
 /// The illuminance function with its cache.
 struct Memo<'a> {
-    f: &'a dyn Fn(DVec3, DVec3) -> f64,
+    f: &'a Illuminance<'a>,
     cache: Cache,
     evaluations: usize,
 }
@@ -181,6 +182,35 @@ impl Memo<'_> {
             f(p, n)
         })
     }
+
+    /// Evaluate the points of `wanted` not yet known, in parallel, in the order first
+    /// asked (so the cache, and the count, are those that asking one by one would give).
+    fn prefetch(&mut self, wanted: impl Iterator<Item = (DVec3, DVec3)>) {
+        let mut seen = HashSet::new();
+        let todo: Vec<(DVec3, DVec3)> = wanted
+            .filter(|&(p, n)| {
+                let key = (bits(p), bits(n));
+                !self.cache.contains_key(&key) && seen.insert(key)
+            })
+            .collect();
+        let f = self.f;
+        let values: Vec<f64> = todo.par_iter().map(|&(p, n)| f(p, n)).collect();
+        self.evaluations += todo.len();
+        for ((p, n), v) in todo.into_iter().zip(values) {
+            self.cache.insert((bits(p), bits(n)), v);
+        }
+    }
+}
+
+/// Whether `p` is too small for the rule to judge (its longest edge under twice the
+/// smallest size).
+fn too_small(m: &Mesh, p: &Patch, rule: &RefineRule) -> bool {
+    let pts: Vec<DVec3> = p.corners.iter().map(|&c| m.vertices[c as usize]).collect();
+    let k = pts.len();
+    let longest = (0..k)
+        .map(|j| (pts[(j + 1) % k] - pts[j]).length())
+        .fold(0.0, f64::max);
+    longest < 2.0 * rule.min_size_m
 }
 
 /// One refinement under a splitting budget: the levels, then balance and conform.
@@ -193,6 +223,11 @@ fn refine_once(
     let mut report = RefineReport::default();
     let mut m = mesh.clone();
     let mut e_max: f64 = 0.0;
+    e.prefetch(m.patches.iter().flat_map(|p| {
+        p.corners
+            .iter()
+            .map(|&c| (m.vertices[c as usize], p.normal))
+    }));
     for p in &m.patches {
         for &c in &p.corners {
             let v = e.at(m.vertices[c as usize], p.normal);
@@ -211,21 +246,35 @@ fn refine_once(
         let mut next = Vec::with_capacity(patches.len());
         let mut next_active = Vec::with_capacity(patches.len());
         let mut splits = 0usize;
+        // Where every active patch has room to split, the loop below asks for all their
+        // points: ask for them at once.
+        let judged = active.iter().filter(|&&a| a).count();
+        if total + 3 * judged <= budget {
+            let m = &m;
+            e.prefetch(
+                patches
+                    .iter()
+                    .zip(&active)
+                    .filter(|&(p, &act)| act && !too_small(m, p, rule))
+                    .flat_map(|(p, _)| {
+                        let corners = p.corners.iter().map(|&c| m.vertices[c as usize]);
+                        corners
+                            .chain(std::iter::once(p.centroid))
+                            .map(|q| (q, p.normal))
+                    }),
+            );
+        }
         for (p, act) in patches.into_iter().zip(active) {
             let room = total + 3 <= budget;
             if act && !room {
                 report.truncated = true;
             }
             let split = act && room && {
-                let pts: Vec<DVec3> = p.corners.iter().map(|&c| m.vertices[c as usize]).collect();
-                let k = pts.len();
-                let longest = (0..k)
-                    .map(|j| (pts[(j + 1) % k] - pts[j]).length())
-                    .fold(0.0, f64::max);
-                if longest < 2.0 * rule.min_size_m {
+                if too_small(&m, &p, rule) {
                     false
                 } else {
-                    let mut es: Vec<f64> = pts.iter().map(|&q| e.at(q, p.normal)).collect();
+                    let pts = p.corners.iter().map(|&c| m.vertices[c as usize]);
+                    let mut es: Vec<f64> = pts.map(|q| e.at(q, p.normal)).collect();
                     es.push(e.at(p.centroid, p.normal));
                     let lo = es.iter().copied().fold(f64::INFINITY, f64::min);
                     let hi = es.iter().copied().fold(f64::NEG_INFINITY, f64::max);
