@@ -311,6 +311,37 @@ pub(super) fn allocate(items: &[Contribution], tol: f64) -> (Vec<Share>, f64) {
     (shares, spent)
 }
 
+/// The penumbra's part of each sampled contribution's budget that may be shadowed, in the
+/// receiver's unit (0 for the others).
+///
+/// The visibility estimates of different luminaires err independently of each other (a
+/// different shadow, measured on its own rays), so their errors add in quadrature, not
+/// in sum: the part of the budget handed to them in sum, `E = (1 − REST) Σ eps_k`, is
+/// split as `eps_k = E √(w_k / W)` (`W` the sum of their weights), whose root sum of
+/// squares is `E` again. Of `N` equal luminaires each may then err `√N` times what the
+/// linear split allowed; that is where the office's penumbral rays went. (The law's and
+/// the pieces' errors have a sign the geometry fixes, so they keep the linear split.)
+pub(super) fn penumbra_budgets(items: &[Contribution], shares: &[Share]) -> Vec<f64> {
+    let sampled = |k: usize| match shares[k] {
+        Share::Within(eps) if items[k].shadows => Some(eps),
+        _ => None,
+    };
+    let (mut total, mut w) = (0.0, 0.0);
+    for (k, it) in items.iter().enumerate() {
+        if let Some(eps) = sampled(k) {
+            total += eps;
+            w += it.weight();
+        }
+    }
+    let e = (1.0 - PENUMBRA_SHARE_REST) * total;
+    (0..items.len())
+        .map(|k| match sampled(k) {
+            Some(_) if w > 0.0 => e * (items[k].weight() / w).sqrt(),
+            _ => 0.0,
+        })
+        .collect()
+}
+
 /// What patch `i` receives, and its stated error, lm (see the module documentation).
 fn gather(geom: &Geometry, i: usize, sources: &[Source], tol: f64) -> (Gathered, f64) {
     let mut out = Gathered::default();
@@ -328,7 +359,8 @@ fn gather(geom: &Geometry, i: usize, sources: &[Source], tol: f64) -> (Gathered,
         })
         .collect();
     let (shares, spent) = allocate(&items, tol);
-    for (p, share) in pairs.iter().zip(shares) {
+    let pen = penumbra_budgets(&items, &shares);
+    for ((p, share), eps_pen) in pairs.iter().zip(shares).zip(pen) {
         match share {
             Share::Unsampled => {
                 // Unsampled, but not unshadowed: a faint luminaire behind a table still
@@ -344,11 +376,27 @@ fn gather(geom: &Geometry, i: usize, sources: &[Source], tol: f64) -> (Gathered,
                 }
                 out.flux_lm += p.est_lm;
             }
-            Share::Within(eps) => pair_flux(geom, i, &sources[p.lum], p, eps, &mut out),
+            Share::Within(eps) => {
+                let budget = Budget {
+                    eps_lm: eps,
+                    penumbra_lm: eps_pen,
+                };
+                pair_flux(geom, i, &sources[p.lum], p, budget, &mut out);
+            }
         }
     }
     let stated = spent.min(tol * out.flux_lm.abs());
     (out, stated)
+}
+
+/// A sampled pair's budget, lm.
+#[derive(Debug, Clone, Copy)]
+struct Budget {
+    /// Its share of the patch's budget ([`allocate`]); where it may be shadowed, the law
+    /// and the pieces take [`PENUMBRA_SHARE_REST`] of it.
+    eps_lm: f64,
+    /// What its penumbra may err ([`penumbra_budgets`]).
+    penumbra_lm: f64,
 }
 
 /// How far a pair's pieces may be split.
@@ -365,7 +413,15 @@ struct Ctl {
 /// one can, they take half of it for the unshadowed flux and the penumbra the other half,
 /// measured rather than modelled: the part of the opening the patch sees is found on
 /// shadow rays ([`penumbra::visible`]), refined only while they disagree.
-fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out: &mut Gathered) {
+fn pair_flux(
+    geom: &Geometry,
+    i: usize,
+    src: &Source,
+    p: &Pair,
+    budget: Budget,
+    out: &mut Gathered,
+) {
+    let eps_lm = budget.eps_lm;
     let weight = p.est_lm.max(0.05 * p.bound_lm);
     let r = if weight > 0.0 { eps_lm / weight } else { 1.0 };
     let r_model = if p.shadows {
@@ -408,7 +464,7 @@ fn pair_flux(geom: &Geometry, i: usize, src: &Source, p: &Pair, eps_lm: f64, out
         out.flux_lm += open;
         return;
     }
-    let eps_pen = (1.0 - PENUMBRA_SHARE_REST) * eps_lm / open;
+    let eps_pen = budget.penumbra_lm / open;
     let seen = penumbra::visible(geom, src, Receiver::Patch(i), eps_pen, &mut out.rays);
     out.flux_lm += open * seen.fraction;
 }

@@ -7,7 +7,9 @@
 
 use glam::DVec3;
 
-use super::direct_budget::{Contribution, LAW, PENUMBRA_SHARE_REST, Share, Source, allocate};
+use super::direct_budget::{
+    Contribution, LAW, PENUMBRA_SHARE_REST, Share, Source, allocate, penumbra_budgets,
+};
 use super::geometry::Geometry;
 use super::luminaire::FIVE_TIMES;
 use super::near_field;
@@ -91,9 +93,10 @@ pub(super) fn illuminance_within(
         near.push((l, d, shadows));
     }
     let (shares, _) = allocate(&items, tol);
+    let pen = penumbra_budgets(&items, &shares);
     let mut e = 0.0;
     let mut rays = 0;
-    for ((&(l, d, shadows), it), share) in near.iter().zip(&items).zip(shares) {
+    for (((&(l, d, shadows), it), share), pen) in near.iter().zip(&items).zip(shares).zip(pen) {
         let eps = match share {
             Share::Unsampled => {
                 let at = sources[l].lum.position;
@@ -125,7 +128,7 @@ pub(super) fn illuminance_within(
         }
         // Where an occluder can lie between, the part of the opening the point sees is
         // measured on shadow rays, refined while they disagree ([`penumbra::visible`]).
-        let eps_pen = (1.0 - PENUMBRA_SHARE_REST) * eps / open;
+        let eps_pen = pen / open;
         let at = Receiver::Point {
             at: p,
             normal: n,

@@ -9,7 +9,8 @@
 //! patch and the opening together by a Halton sequence (bases 2, 3 on the patch; 5, 7, 11
 //! on the opening), each weighted by the unshadowed integrand `I cos / d²` there, in
 //! nested sets of [`LEVELS`] rays that stop once two successive estimates agree within the
-//! pair's penumbra budget. A nested set reuses the rays of the one before it.
+//! pair's penumbra budget, and the binomial spread of the last is within it too. A nested
+//! set reuses the rays of the one before it.
 //!
 //! Every ray of a pair lies in the shaft between the receiver and the opening
 //! ([`super::shaft`]): a pair whose shaft meets no occluder triangle is in full light
@@ -93,9 +94,15 @@ impl<'a> Occluders<'a> {
     }
 }
 
-/// Rays of the nested estimates of a penumbra, coarse to fine, for a patch; a point
-/// receiver takes a quarter of each.
-pub const LEVELS: [usize; 3] = [16, 64, 256];
+/// Rays of the nested estimates of a patch's penumbra, coarse to fine. Doubling (not
+/// quadrupling) lets a pair stop at 16 rays where its budget allows: on the office of
+/// issue 9, with [16, 64, 256], 432 k of the 457 k penumbral pairs stopped at the first
+/// comparison, 64 rays each, 29 M of the stage's 42 M rays.
+pub const LEVELS: [usize; 6] = [8, 16, 32, 64, 128, 256];
+
+/// The same for a point receiver: an output, which has no area for its shadow edges to
+/// cross and is asked to a finer tolerance.
+pub const POINT_LEVELS: [usize; 3] = [4, 16, 64];
 
 /// A receiver: a patch (its index, for its sample points and to skip its own triangles)
 /// or a single point.
@@ -119,8 +126,9 @@ pub enum Receiver<'a> {
 pub struct Visible {
     /// Visible part of the unshadowed flux, in [0, 1].
     pub fraction: f64,
-    /// Estimated error of `fraction` (the change of the last refinement; 0 when every ray
-    /// of the first level agreed).
+    /// Estimated error of `fraction`: the change of the last refinement, or the binomial
+    /// spread `√(f (1 − f) / n)` of its `n` rays (at least `1 / n`) where larger; 0 when
+    /// the probe settled it.
     pub error: f64,
 }
 
@@ -151,20 +159,26 @@ pub fn visible(
             error: 0.0,
         };
     }
-    let per = match receiver {
-        Receiver::Patch(_) => 1,
-        Receiver::Point { .. } => 4,
+    let levels: &[usize] = match receiver {
+        Receiver::Patch(_) => &LEVELS,
+        Receiver::Point { .. } => &POINT_LEVELS,
     };
     let mut sums = Sums::default();
     let mut got = Visible {
         fraction: 1.0,
         error: 0.0,
     };
-    for (k, &n) in LEVELS.iter().enumerate() {
-        sums.extend_to(geom, src, receiver, &occ, n / per, rays);
+    for (k, &n) in levels.iter().enumerate() {
+        sums.extend_to(geom, src, receiver, &occ, n, rays);
         let v = sums.fraction();
         if k > 0 {
-            got.error = (v - got.fraction).abs();
+            // Two coarse sets agree by chance where their lit counts reduce to the same
+            // fraction (4 of 8, 8 of 16, or none of either where the probe saw light):
+            // the change is trusted only down to the spread of a fraction counted on that
+            // many rays, and never below one ray's worth.
+            let n = n as f64;
+            let spread = (v * (1.0 - v) / n).max(0.0).sqrt().max(1.0 / n);
+            got.error = (v - got.fraction).abs().max(spread);
         }
         got.fraction = v;
         if k > 0 && got.error <= eps {
