@@ -131,7 +131,7 @@ fn bad_stop_rule_names_its_column() {
 
 /// `solve --from DIR` reuses the dumped mesh and direct stage: the same grid and
 /// radiosity.csv bytes as the fresh solve, no direct rays, no direct-stage timing; a dump
-/// from another mesh (another patch size) is refused with exit 1.
+/// from another mesh (another patch size) or another direct τ is refused with exit 1.
 #[test]
 fn from_dump_reuses_mesh_and_direct_stage() {
     let d = test_dir("solve-from-dump");
@@ -181,6 +181,38 @@ fn from_dump_reuses_mesh_and_direct_stage() {
         err.contains("fingerprint.json") && err.contains("[mesh] settings"),
         "{err}"
     );
+    // The dump's direct light is at the default τ: another one is refused, naming it (the
+    // conserving stage, τ = 0, is another one too), and writes no output.
+    for tau in ["0.3", "0"] {
+        let args = [
+            "solve",
+            &s,
+            "--from",
+            "a",
+            "--direct-tolerance",
+            tau,
+            "-o",
+            "x.csv",
+        ];
+        let out = candela_in(&d, &args);
+        assert_eq!(out.status.code(), Some(1), "τ = {tau}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("direct stage's tolerance"), "{err}");
+        assert!(!d.join("x.csv").exists());
+    }
+    // The same τ given explicitly is the same dump.
+    let args = [
+        "solve",
+        &s,
+        "--from",
+        "a",
+        "--direct-tolerance",
+        "0.1",
+        "-o",
+        "y.csv",
+    ];
+    assert_eq!(candela_in(&d, &args).status.code(), Some(0));
+    assert_eq!(read("fresh.csv"), read("y.csv"));
 }
 
 /// `solve --depfile` lists the photometric file and its TILT file next to the scene.

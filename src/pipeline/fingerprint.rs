@@ -4,7 +4,9 @@
 //! The parts: the geometry of each object of the scene's unrefined mesh (the room's faces
 //! are objects too), the reflectance of each, every luminaire's file contents and its
 //! placement (position, rotation, flux scale), the TILT file an IES file names, and the
-//! `[mesh]` settings. The solve's
+//! `[mesh]` settings, and the direct stage's tolerance (a dump's `direct.csv` holds the
+//! direct light at that τ, and an interreflection restarted from it would silently carry
+//! it). The solve's
 //! settings (stop rule, solver) are not parts: a restart reuses the solve it is given, and
 //! a `solve` dump must feed `render --from` although the two commands stop differently.
 //!
@@ -28,6 +30,8 @@ pub const FILE: &str = "fingerprint.json";
 pub const ARTIFACT: &str = "fingerprint";
 /// The schema version.
 pub const VERSION: u32 = 1;
+/// The part naming the direct stage's tolerance.
+const DIRECT_TOLERANCE: &str = "direct-tolerance";
 
 /// Named hashes of what a run computed from.
 #[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -111,6 +115,16 @@ impl Fingerprint {
         }
         parts.insert("mesh-settings".into(), hex(&format!("{:?}", scene.mesh)));
         Ok(Fingerprint { parts })
+    }
+
+    /// The fingerprint with the direct stage's tolerance τ (0 for the conserving stage) as
+    /// a part: the direct light a dump holds depends on it.
+    pub fn with_direct_tolerance(mut self, tolerance: f64) -> Fingerprint {
+        self.parts.insert(
+            DIRECT_TOLERANCE.into(),
+            hex(&format!("{:?}", tolerance + 0.0)),
+        );
+        self
     }
 
     /// `fingerprint.json`.
@@ -202,6 +216,10 @@ fn describe(key: &str) -> String {
             format!("the position, rotation or flux scale of luminaire `{name}`")
         }
         "mesh-settings" => "the [mesh] settings (they decide the patches)".into(),
+        DIRECT_TOLERANCE => "the direct stage's tolerance (`--direct-tolerance`, `[solve] \
+                             direct_tolerance`; the dump's direct light was computed at \
+                             another)"
+            .into(),
         _ => key.to_string(),
     }
 }

@@ -103,7 +103,10 @@ pub fn render_with(
         .map_err(|e| PipelineError::in_file(&req.scene, e))?;
     let points = stages::occlusion_points(&scene, false);
     let fingerprint = if req.from.is_some() || req.dump.is_some() {
-        Some(Fingerprint::of_scene(&scene, &req.scene)?)
+        Some(
+            Fingerprint::of_scene(&scene, &req.scene)?
+                .with_direct_tolerance(settings.direct_tolerance),
+        )
     } else {
         None
     };

@@ -147,7 +147,10 @@ pub fn solve_with(req: &SolveRequest, progress: Progress) -> Result<SolveOutcome
     let luminaires: Vec<_> = lums.into_iter().map(|(_, _, l)| l).collect();
     let points = stages::occlusion_points(&scene, true);
     let fingerprint = if req.from.is_some() || req.dump.is_some() {
-        Some(Fingerprint::of_scene(&scene, &req.scene)?)
+        Some(
+            Fingerprint::of_scene(&scene, &req.scene)?
+                .with_direct_tolerance(settings.direct_tolerance),
+        )
     } else {
         None
     };
@@ -169,8 +172,13 @@ pub fn solve_with(req: &SolveRequest, progress: Progress) -> Result<SolveOutcome
             incident_lm,
             rays: 0,
             samples: 0,
-            // The dump was made by the conserving direct stage, the pipeline's only one.
-            error_lm: crate::radiosity::direct::CONSERVING_ERROR * emitted_lm,
+            // The dump was made at this run's direct tolerance (the fingerprint says so):
+            // its contract, τ of each patch's flux, or the conserving stage's round-off.
+            error_lm: if settings.direct_tolerance > 0.0 {
+                settings.direct_tolerance * incident_lm
+            } else {
+                crate::radiosity::direct::CONSERVING_ERROR * emitted_lm
+            },
         };
         (mesh, geom, direct)
     } else {
