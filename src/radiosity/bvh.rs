@@ -598,10 +598,12 @@ fn build(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn lcg(s: &mut u64) -> f64 {
+    /// A small deterministic generator of numbers in [0, 1) for the radiosity modules'
+    /// randomised tests.
+    pub(crate) fn lcg(s: &mut u64) -> f64 {
         *s = s
             .wrapping_mul(6364136223846793005)
             .wrapping_add(1442695040888963407);

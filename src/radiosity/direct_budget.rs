@@ -81,7 +81,7 @@ impl Source<'_> {
     pub fn distance_to_opening_m(&self, p: DVec3) -> f64 {
         let lum = self.lum;
         let local = lum.rotation.transpose() * (p - lum.position);
-        let half = DVec3::new(lum.opening_m.0, lum.opening_m.1, lum.opening_height_m) * 0.5;
+        let half = DVec3::from_array(lum.opening_sizes_m()) * 0.5;
         (local.abs() - half).max(DVec3::ZERO).length()
     }
 }

@@ -163,7 +163,7 @@ impl Luminaire {
     /// [`MAX_SUB_SOURCES`] in all (the cells then grow alike on every axis until they
     /// fit). An axis of zero size gets one cell.
     pub fn grid_counts(&self, distance_m: f64) -> [usize; 3] {
-        let sizes = [self.opening_m.0, self.opening_m.1, self.opening_height_m];
+        let sizes = self.opening_sizes_m();
         let counts_for = |cell: f64| -> [usize; 3] {
             sizes.map(|s| {
                 if s <= 0.0 || cell.is_nan() || cell >= s {
@@ -198,7 +198,7 @@ impl Luminaire {
         if n == [1, 1, 1] {
             return vec![(self.position, 1.0)];
         }
-        let sizes = [self.opening_m.0, self.opening_m.1, self.opening_height_m];
+        let sizes = self.opening_sizes_m();
         let at = |k: usize, axis: usize| ((k as f64 + 0.5) / n[axis] as f64 - 0.5) * sizes[axis];
         let half = |axis: usize| 0.5 * sizes[axis];
         let inside = |x: f64, y: f64, z: f64| -> bool {
@@ -234,6 +234,12 @@ impl Luminaire {
             .into_iter()
             .map(|v| (self.position + self.rotation * v, share))
             .collect()
+    }
+
+    /// The opening's bounding box in the luminaire's frame: length (along C0), width
+    /// (along C90) and height, m.
+    pub fn opening_sizes_m(&self) -> [f64; 3] {
+        [self.opening_m.0, self.opening_m.1, self.opening_height_m]
     }
 
     /// The largest side of the opening, m.

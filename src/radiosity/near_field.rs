@@ -34,17 +34,14 @@ pub const MAX_LEVELS: u32 = 6;
 /// tight budget by less than that (splitting there cost thousands of sub-sources per
 /// patch on every wall at τ = 1e-3).
 pub(super) fn needed(src: &Source, counts: [usize; 3], cell_m: f64, near_m: f64) -> bool {
-    let got = sizes(src)
+    let got = src
+        .lum
+        .opening_sizes_m()
         .iter()
         .zip(counts)
         .map(|(&s, n)| s / n.max(1) as f64)
         .fold(0.0f64, f64::max);
     got > cell_m * (1.0 + 1e-9) && near_m < FIVE_TIMES * got
-}
-
-fn sizes(src: &Source) -> [f64; 3] {
-    let lum = src.lum;
-    [lum.opening_m.0, lum.opening_m.1, lum.opening_height_m]
 }
 
 /// The sub-sources (position, share) for a receiver at `at` of radius `radius_m`: the
@@ -58,7 +55,7 @@ pub(super) fn sub_sources(
     radius_m: f64,
     rel: f64,
 ) -> Vec<(DVec3, f64)> {
-    let s = sizes(src);
+    let s = src.lum.opening_sizes_m();
     let size = [0, 1, 2].map(|k| s[k] / counts[k].max(1) as f64);
     let mut heap = BinaryHeap::new();
     let (mut total, mut error) = (0.0, 0.0);

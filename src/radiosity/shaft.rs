@@ -221,14 +221,8 @@ fn box_corners(lo: DVec3, hi: DVec3) -> [DVec3; 8] {
 mod tests {
     use super::*;
     use crate::radiosity::bvh::Bvh;
+    use crate::radiosity::bvh::tests::lcg;
     use glam::DMat3;
-
-    fn lcg(s: &mut u64) -> f64 {
-        *s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (*s >> 11) as f64 / (1u64 << 53) as f64
-    }
 
     fn unit(s: &mut u64) -> DVec3 {
         loop {
