@@ -183,7 +183,7 @@ fn from_dump_reuses_mesh_and_direct_stage() {
     );
     // The dump's direct light is at the default τ: another one is refused, naming it (the
     // conserving stage, τ = 0, is another one too), and writes no output.
-    for tau in ["0.3", "0"] {
+    let from_at = |tau: &str, out: &str| {
         let args = [
             "solve",
             &s,
@@ -192,26 +192,19 @@ fn from_dump_reuses_mesh_and_direct_stage() {
             "--direct-tolerance",
             tau,
             "-o",
-            "x.csv",
+            out,
         ];
-        let out = candela_in(&d, &args);
+        candela_in(&d, &args)
+    };
+    for tau in ["0.3", "0"] {
+        let out = from_at(tau, "x.csv");
         assert_eq!(out.status.code(), Some(1), "τ = {tau}");
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains("direct stage's tolerance"), "{err}");
         assert!(!d.join("x.csv").exists());
     }
     // The same τ given explicitly is the same dump.
-    let args = [
-        "solve",
-        &s,
-        "--from",
-        "a",
-        "--direct-tolerance",
-        "0.1",
-        "-o",
-        "y.csv",
-    ];
-    assert_eq!(candela_in(&d, &args).status.code(), Some(0));
+    assert_eq!(from_at("0.1", "y.csv").status.code(), Some(0));
     assert_eq!(read("fresh.csv"), read("y.csv"));
 }
 
