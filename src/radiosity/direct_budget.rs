@@ -60,9 +60,12 @@ pub const LAW: f64 = 0.25;
 pub const PIECE_W: f64 = 0.5;
 /// ...relative to its flux, and by the square of its width below that.
 pub const PIECE: f64 = 1e-2;
-/// Pieces are never wider than this as seen from a sub-source, rad (the conserving
-/// stage's near rule: a piece nearer than twice its size is split).
-const MAX_PIECE_W: f64 = 0.5;
+/// Pieces are never wider than this as seen from a sub-source, rad, whatever the budget
+/// (the model's quadratic is not trusted beyond it). It was 0.5, the conserving stage's
+/// near rule, which overrode the model's 0.79 rad at τ = 0.1: on the office the patches
+/// over the openings then took 5,500 samples each instead of 2,900, for the same error
+/// (tests/direct_near.rs 2.0e-2 mean either way; the reduced office's patches 8.1e-3).
+const MAX_PIECE_W: f64 = 1.0;
 
 /// A luminaire with what the budget needs of it.
 pub(super) struct Source<'a> {
