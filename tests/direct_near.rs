@@ -45,10 +45,12 @@ fn ceiling() -> (Geometry, candela::radiosity::Luminaire) {
     (Geometry::new(&m, &[CENTRE]), lum)
 }
 
-/// Measured: mean 2.0e-2 and worst 4.8e-2 at τ = 0.1, mean 2.0e-2 and worst 2.7e-2 at
+/// Measured: mean 1.26e-2 and worst 4.8e-2 at τ = 0.1, mean 1.23e-2 and worst 1.9e-2 at
 /// 0.03 (the capped grid alone: worst 0.30 at τ = 0.1). The mean stops falling at about
-/// 2 % because a near receiver gets at most `near_field::MAX_SUB_SOURCES_NEAR` (128)
-/// cells; 1024 gave 2.5e-3 at 0.03 but cost the office's direct stage 110 s instead of 17.
+/// 1.3 % because a near receiver gets at most `near_field::MAX_SUB_SOURCES_NEAR` (128)
+/// cells; 1024 gave 2.5e-3 at 0.03 (and cost the office's direct stage 110 s instead of
+/// 17 when it was last tried there). (It was 2.0e-2 while a cell's distance was measured from the sphere around the
+/// patch, not from its plane: every cell under a patch counted as touching it.)
 #[test]
 fn a_ceiling_over_a_large_opening_matches_the_exact_answer() {
     let (g, lum) = ceiling();
@@ -62,7 +64,7 @@ fn a_ceiling_over_a_large_opening_matches_the_exact_answer() {
             (num, den, worst) = (num + e, den + want, worst.max(e / want));
         }
         eprintln!("tau {tol}: mean {:.2e}, worst {worst:.2e}", num / den);
-        assert!(num / den < 0.025, "tau {tol}: mean {}", num / den);
+        assert!(num / den < 0.015, "tau {tol}: mean {}", num / den);
         assert!(
             worst < 0.6 * tol.max(0.05) + 0.02,
             "tau {tol}: worst {worst}"

@@ -48,7 +48,7 @@ use super::direct::{
 use super::form_factor::diameter;
 use super::geometry::Geometry;
 use super::luminaire::{FIVE_TIMES, Luminaire};
-use super::near_field;
+use super::near_field::{self, NearReceiver};
 use super::penumbra::{self, Receiver};
 
 /// Of a patch's budget, the part that pairs bounded below it may take unsampled.
@@ -458,7 +458,12 @@ fn pair_flux(
     // taken whole ([`near_field`]).
     let subs = if near_field::needed(src, counts, cell, p.near_m) {
         let rp = 0.5 * geom.diameters_m[i];
-        near_field::sub_sources(src, counts, geom.centroids[i], rp, r_law)
+        let at = NearReceiver {
+            at: geom.centroids[i],
+            radius_m: rp,
+            normal: geom.normals[i],
+        };
+        near_field::sub_sources(src, counts, at, r_law)
     } else {
         src.lum.sub_source_grid(counts)
     };

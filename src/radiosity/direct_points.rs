@@ -12,7 +12,7 @@ use super::direct_budget::{
 };
 use super::geometry::Geometry;
 use super::luminaire::FIVE_TIMES;
-use super::near_field;
+use super::near_field::{self, NearReceiver};
 use super::penumbra::{self, Receiver};
 
 /// Direct illuminance, lx, at `p` (unit normal `n`) from `luminaires` to relative error
@@ -114,7 +114,12 @@ pub(super) fn illuminance_within(
         let cell = d * (r_law / LAW).sqrt();
         let counts = src.lum.grid_counts(FIVE_TIMES * cell);
         let subs = if near_field::needed(src, counts, cell, d) {
-            near_field::sub_sources(src, counts, p, 0.0, r_law)
+            let at = NearReceiver {
+                at: p,
+                radius_m: 0.0,
+                normal: n,
+            };
+            near_field::sub_sources(src, counts, at, r_law)
         } else {
             src.lum.sub_source_grid(counts)
         };

@@ -14,7 +14,7 @@
 //! budget or [`MAX_SUB_SOURCES_NEAR`] cells are made, up to [`MAX_LEVELS`] times per cell. The far
 //! cells stay whole, so a receiver pays for the few cells under it, not for a fine grid
 //! over the whole opening, and a cell that sends it nothing is never split. The cap
-//! leaves about 2 % on a ceiling 5 cm over a 0.6 m opening (tests/direct_near.rs).
+//! leaves about 1.3 % on a ceiling 5 cm over a 0.6 m opening (tests/direct_near.rs).
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -44,15 +44,16 @@ pub(super) fn needed(src: &Source, counts: [usize; 3], cell_m: f64, near_m: f64)
     got > cell_m * (1.0 + 1e-9) && near_m < FIVE_TIMES * got
 }
 
-/// The sub-sources (position, share) for a receiver at `at` of radius `radius_m`: the
-/// grid `counts` with the cells of largest law error split first (each cell's error
-/// `LAW (c/d)²` times its estimated contribution `share I / d²`), until the errors sum
-/// to [`MODEL_SHARE`] of `rel` of the estimated total or [`MAX_SUB_SOURCES_NEAR`] cells are reached.
+/// The sub-sources (position, share) for the receiver `rx`: the grid `counts` with the
+/// cells of largest law error split first (each cell's error `LAW (c/d)²` times its
+/// estimated contribution `share I / d²`), until the errors sum to [`MODEL_SHARE`] of
+/// `rel` of the estimated total or [`MAX_SUB_SOURCES_NEAR`] cells are made. A cell at
+/// [`MAX_LEVELS`] is set aside and the others are still split (the cell of largest error
+/// once stopped them all).
 pub(super) fn sub_sources(
     src: &Source,
     counts: [usize; 3],
-    at: DVec3,
-    radius_m: f64,
+    rx: NearReceiver,
     rel: f64,
 ) -> Vec<(DVec3, f64)> {
     let s = src.lum.opening_sizes_m();
@@ -61,7 +62,7 @@ pub(super) fn sub_sources(
     let (mut total, mut error) = (0.0, 0.0);
     let mut seq = 0u64;
     let mut push = |heap: &mut BinaryHeap<Queued>, c: Cell, total: &mut f64, error: &mut f64| {
-        let q = judge(src, c, at, radius_m);
+        let q = judge(src, c, rx);
         *total += q.light;
         *error += q.error;
         seq += 1;
@@ -76,27 +77,29 @@ pub(super) fn sub_sources(
         };
         push(&mut heap, c, &mut total, &mut error);
     }
-    while error > MODEL_SHARE * rel * total && heap.len() < MAX_SUB_SOURCES_NEAR {
-        let Some(Queued { q, .. }) = heap.pop() else {
+    let mut done = Vec::new();
+    while error > MODEL_SHARE * rel * total && heap.len() + done.len() < MAX_SUB_SOURCES_NEAR {
+        let Some(top) = heap.pop() else {
             break;
         };
-        if q.cell.level >= MAX_LEVELS || q.error <= 0.0 {
-            heap.push(Queued { q, seq: 0 });
-            break;
+        if top.q.cell.level >= MAX_LEVELS || top.q.error <= 0.0 {
+            done.push(top);
+            continue;
         }
-        total -= q.light;
-        error -= q.error;
-        for child in children(src, q.cell) {
+        total -= top.q.light;
+        error -= top.q.error;
+        for child in children(src, top.q.cell) {
             push(&mut heap, child, &mut total, &mut error);
         }
     }
-    let mut out: Vec<(u64, DVec3, f64)> = heap
+    let mut cells: Vec<(u64, DVec3, f64)> = heap
         .into_iter()
+        .chain(done)
         .map(|x| (x.seq, x.q.cell.centre, x.q.cell.share))
         .collect();
     // In the order the cells were made, whatever the heap's layout.
-    out.sort_by_key(|x| x.0);
-    out.into_iter().map(|(_, c, s)| (c, s)).collect()
+    cells.sort_by_key(|x| x.0);
+    cells.into_iter().map(|(_, c, s)| (c, s)).collect()
 }
 
 /// A cell with its estimated light and law error at the receiver (same unit, any scale).
@@ -107,12 +110,31 @@ struct Judged {
     error: f64,
 }
 
-fn judge(src: &Source, cell: Cell, at: DVec3, radius_m: f64) -> Judged {
+/// A near receiver: a patch (its centroid, the radius of a sphere around it and its plane's
+/// normal) or a point (radius 0).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct NearReceiver {
+    pub at: DVec3,
+    pub radius_m: f64,
+    pub normal: DVec3,
+}
+
+fn judge(src: &Source, cell: Cell, rx: NearReceiver) -> Judged {
     let half_diag =
         0.5 * (cell.size[0].powi(2) + cell.size[1].powi(2) + cell.size[2].powi(2)).sqrt();
     let largest = cell.size.iter().fold(0.0f64, |a, &b| a.max(b));
-    let to = at - cell.centre;
-    let d = (to.length() - radius_m - half_diag).max(1e-3 * largest.max(1e-6));
+    let to = rx.at - cell.centre;
+    // The law's error is set by how near the cell comes to the receiver's points, which
+    // all lie in its plane: a patch wider than its height over the opening does not bring
+    // its sphere's rim down to the cells under it (measured from the sphere, every cell
+    // under a 3 cm ceiling patch 2 cm over the opening was taken as touching it).
+    let rot = src.lum.rotation;
+    let half_along_normal: f64 = (0..3)
+        .map(|k| 0.5 * cell.size[k] * rx.normal.dot(rot.col(k)).abs())
+        .sum();
+    let to_plane = rx.normal.dot(to).abs() - half_along_normal;
+    let to_sphere = to.length() - rx.radius_m - half_diag;
+    let d = to_sphere.max(to_plane).max(1e-3 * largest.max(1e-6));
     let light = cell.share * src.lum.intensity_toward_cd(to) / (d * d);
     let law = (LAW * (largest / d).powi(2)).min(1.0);
     Judged {
