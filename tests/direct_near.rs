@@ -49,8 +49,9 @@ fn ceiling() -> (Geometry, candela::radiosity::Luminaire) {
 /// 0.03 (the capped grid alone: worst 0.30 at τ = 0.1). The mean stops falling at about
 /// 1.3 % because a near receiver gets at most `near_field::MAX_SUB_SOURCES_NEAR` (128)
 /// cells; 1024 gave 2.5e-3 at 0.03 (and cost the office's direct stage 110 s instead of
-/// 17 when it was last tried there). (It was 2.0e-2 while a cell's distance was measured from the sphere around the
-/// patch, not from its plane: every cell under a patch counted as touching it.)
+/// 17 when it was last tried there). It was 2.0e-2 while a cell's distance was measured
+/// from the sphere around the patch, not from its plane: every cell under a patch then
+/// counted as touching it.
 #[test]
 fn a_ceiling_over_a_large_opening_matches_the_exact_answer() {
     let (g, lum) = ceiling();
