@@ -153,15 +153,12 @@ pub fn grids(
 ) -> (Vec<GridResult>, u64) {
     let mut out = Vec::new();
     let mut rays = 0;
+    if scene.grids.is_empty() {
+        return (out, rays);
+    }
+    let light = grid::GridLight::new(geometry, luminaires, radiosity, tolerance);
     for g in &scene.grids {
-        let (values, r) = grid::illuminance_with(
-            geometry,
-            luminaires,
-            radiosity,
-            &g.points(),
-            g.normal(),
-            tolerance,
-        );
+        let (values, r) = light.illuminance(&g.points(), g.normal());
         rays += r;
         out.push(GridResult {
             name: g.name.clone(),

@@ -51,7 +51,8 @@ pub fn illuminance(
 
 /// [`illuminance`] with the hierarchy's tolerance τ (`solve --tolerance`), which both
 /// parts are held to: the direct part by the budgeted point rule
-/// ([`super::direct_points`]), the reflected part through the patch trees.
+/// ([`super::direct_points`]), the reflected part through the patch trees. For several
+/// grids of one solve, [`GridLight`] builds what they share once.
 pub fn illuminance_with(
     geom: &Geometry,
     luminaires: &[Luminaire],
@@ -60,47 +61,82 @@ pub fn illuminance_with(
     normal: DVec3,
     tolerance: f64,
 ) -> (Vec<GridValue>, u64) {
-    let sources = super::direct_budget::sources(luminaires);
-    let m_lum: Vec<f64> = rad.exitance.iter().map(luminous).collect();
-    let tree = (geom.len() > DENSE_MAX_PATCHES).then(|| {
-        let tree = Tree::new(geom);
-        let ex = NodeExitance::new(&tree, geom, &m_lum);
-        (tree, ex)
-    });
-    let out: Vec<(GridValue, u64)> = points
-        .par_iter()
-        .map(|&p| {
-            if inside_solid(geom, p) {
-                let zero = GridValue {
-                    position: p,
-                    lux: 0.0,
-                    direct_lux: 0.0,
-                    inside: true,
-                };
-                return (zero, INSIDE_PROBES.len() as u64);
-            }
-            let (direct_lux, rays) = illuminance_within(geom, &sources, p, normal, &[], tolerance);
-            let leaf = |j: usize| patch_share(geom, &m_lum, p, normal, j);
-            let (ind, more) = match &tree {
-                Some((tree, ex)) => reflected_at(geom, tree, ex, tolerance, p, normal, &leaf),
-                None => (0..geom.len()).fold((0.0, 0), |(e, r), j| {
-                    let (de, dr) = leaf(j);
-                    (e + de, r + dr)
-                }),
+    GridLight::new(geom, luminaires, rad, tolerance).illuminance(points, normal)
+}
+
+/// What every grid of one solve shares: the luminaires with their intensity bounds, the
+/// patches' luminous exitance and, above [`DENSE_MAX_PATCHES`], the patch tree with its
+/// node sums (0.3 s on the 155k-patch office, which each grid rebuilt).
+pub struct GridLight<'a> {
+    geom: &'a Geometry,
+    sources: Vec<super::direct_budget::Source<'a>>,
+    m_lum: Vec<f64>,
+    tree: Option<(Tree, NodeExitance)>,
+    tolerance: f64,
+}
+
+impl<'a> GridLight<'a> {
+    /// The light of the solve `rad` in `geom` from `luminaires`, for grids at the
+    /// hierarchy's tolerance `tolerance`.
+    pub fn new(
+        geom: &'a Geometry,
+        luminaires: &'a [Luminaire],
+        rad: &Radiosity,
+        tolerance: f64,
+    ) -> Self {
+        let m_lum: Vec<f64> = rad.exitance.iter().map(luminous).collect();
+        let tree = (geom.len() > DENSE_MAX_PATCHES).then(|| {
+            let tree = Tree::new(geom);
+            let ex = NodeExitance::new(&tree, geom, &m_lum);
+            (tree, ex)
+        });
+        GridLight {
+            geom,
+            sources: super::direct_budget::sources(luminaires),
+            m_lum,
+            tree,
+            tolerance,
+        }
+    }
+
+    /// Illuminance at `points`, all with unit normal `normal`, and the rays cast.
+    pub fn illuminance(&self, points: &[DVec3], normal: DVec3) -> (Vec<GridValue>, u64) {
+        let out: Vec<(GridValue, u64)> = points.par_iter().map(|&p| self.at(p, normal)).collect();
+        let rays = out.iter().map(|x| x.1).sum();
+        (out.into_iter().map(|x| x.0).collect(), rays)
+    }
+
+    /// One point's value and rays.
+    fn at(&self, p: DVec3, normal: DVec3) -> (GridValue, u64) {
+        let (geom, tolerance) = (self.geom, self.tolerance);
+        if inside_solid(geom, p) {
+            let zero = GridValue {
+                position: p,
+                lux: 0.0,
+                direct_lux: 0.0,
+                inside: true,
             };
-            (
-                GridValue {
-                    position: p,
-                    lux: direct_lux + ind,
-                    direct_lux,
-                    inside: false,
-                },
-                rays + more + INSIDE_PROBES.len() as u64 * u64::from(geom.bvh.is_some()),
-            )
-        })
-        .collect();
-    let rays = out.iter().map(|x| x.1).sum();
-    (out.into_iter().map(|x| x.0).collect(), rays)
+            return (zero, INSIDE_PROBES.len() as u64);
+        }
+        let (direct_lux, rays) = illuminance_within(geom, &self.sources, p, normal, &[], tolerance);
+        let leaf = |j: usize| patch_share(geom, &self.m_lum, p, normal, j);
+        let (ind, more) = match &self.tree {
+            Some((tree, ex)) => reflected_at(geom, tree, ex, tolerance, p, normal, &leaf),
+            None => (0..geom.len()).fold((0.0, 0), |(e, r), j| {
+                let (de, dr) = leaf(j);
+                (e + de, r + dr)
+            }),
+        };
+        (
+            GridValue {
+                position: p,
+                lux: direct_lux + ind,
+                direct_lux,
+                inside: false,
+            },
+            rays + more + INSIDE_PROBES.len() as u64 * u64::from(geom.bvh.is_some()),
+        )
+    }
 }
 
 /// Directions probed by [`inside_solid`].
