@@ -266,6 +266,38 @@ fn grid_through_the_trees_matches_the_exact_sum() {
     assert!(on_top > 0);
 }
 
+/// Several grids through one `GridLight` (what `solve` does with a scene's grids) give the
+/// same bits as each grid on its own, in either order: nothing one grid computes leaks
+/// into the next.
+#[test]
+fn grids_sharing_one_light_match_grids_alone() {
+    use candela::radiosity::grid::{GridLight, illuminance_with};
+    let (m, size) = furnished(8.0);
+    let src = DVec3::new(2.0, 2.5, 2.9);
+    let lum = Luminaire::new(isotropic(300.0), src, DMat3::IDENTITY, 1.0);
+    let floor: Vec<DVec3> = (0..5)
+        .map(|a| DVec3::new(0.4 + 0.8 * a as f64, 1.3, 0.05))
+        .collect();
+    let wall: Vec<DVec3> = (0..5)
+        .map(|b| DVec3::new(0.01, 0.5 + 0.9 * b as f64, 1.2))
+        .collect();
+    let mut extra = vec![src];
+    extra.extend(&floor);
+    extra.extend(&wall);
+    let g = Geometry::new(&m, &extra).with_enclosure(size, vec![]);
+    assert!(g.len() > candela::radiosity::solve::DENSE_MAX_PATCHES);
+    let r = solve_on(&g, &m, &lum, Solver::Auto, "error:1%");
+    let lums = std::slice::from_ref(&lum);
+    let alone = |pts: &[DVec3], n: DVec3| illuminance_with(&g, lums, &r, pts, n, DEFAULT_TOLERANCE);
+    let light = GridLight::new(&g, lums, &r, DEFAULT_TOLERANCE);
+    let shared_wall = light.illuminance(&wall, DVec3::X);
+    let shared_floor = light.illuminance(&floor, DVec3::Z);
+    assert_eq!(shared_floor, alone(&floor, DVec3::Z));
+    assert_eq!(shared_wall, alone(&wall, DVec3::X));
+    assert!(shared_floor.0.iter().all(|v| v.lux > 0.0));
+    assert!(shared_wall.0.iter().all(|v| v.lux > 0.0));
+}
+
 #[test]
 fn grid_points_inside_a_solid_are_left_out() {
     use candela::radiosity::grid::{illuminance, inside_solid, stats};
